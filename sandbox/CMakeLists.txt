@@ -3,6 +3,18 @@ add_library(hierarch_sandbox SHARED
   src/bullet_dynamics_oracle.cpp
   src/model_check.cpp
   src/json_writer.cpp
+  src/bullet_state_mapping.cpp
+  src/bullet_link_colliders.cpp
+  src/spring_table.cpp
+  src/simulation_world.cpp
+  src/scenario_parser.cpp
+  src/lemniscate_trajectory.cpp
+  src/priority_mirror.cpp
+  src/scenario_director.cpp
+  src/simulation_log.cpp
+  src/run_metrics.cpp
+  src/gnuplot_plots.cpp
+  src/simulation_runner.cpp
 )
 add_library(hierarch::sandbox ALIAS hierarch_sandbox)
 target_include_directories(hierarch_sandbox PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -17,6 +29,8 @@ add_executable(hierarch_cli
   cli/model_info_command.cpp
   cli/model_check_command.cpp
   cli/solve_command.cpp
+  cli/sandbox_run_command.cpp
+  cli/progress_bar.cpp
 )
 set_target_properties(hierarch_cli PROPERTIES OUTPUT_NAME hierarch)
 target_link_libraries(hierarch_cli PRIVATE hierarch_sandbox hierarch_warnings)

@@ -17,9 +17,11 @@ struct Subcommand {
 int runModelInfo(const std::vector<std::string>& args);
 int runModelCheck(const std::vector<std::string>& args);
 int runSolve(const std::vector<std::string>& args);
+int runSandboxRun(const std::vector<std::string>& args);
 
 extern const char* const kModelInfoUsage;
 extern const char* const kModelCheckUsage;
 extern const char* const kSolveUsage;
+extern const char* const kSandboxRunUsage;
 
 }  // namespace hierarch::cli

@@ -19,6 +19,8 @@ const Subcommand kCommands[] = {
      hierarch::cli::runModelCheck},
     {"solve", "", hierarch::cli::kSolveUsage,
      "solve one control instant of a YAML configuration", hierarch::cli::runSolve},
+    {"sandbox", "run", hierarch::cli::kSandboxRunUsage,
+     "run a scenario in closed loop in the Bullet sandbox (log, metrics, plots)", hierarch::cli::runSandboxRun},
 };
 
 void printHelp(std::ostream& out) {

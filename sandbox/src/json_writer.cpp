@@ -55,6 +55,7 @@ JsonWriter& JsonWriter::endArray() {
 
 JsonWriter& JsonWriter::key(const std::string& name) {
   beforeValue();
+  after_key_ = true;  // the name itself is not a new element
   value(name);
   out_ += ": ";
   after_key_ = true;

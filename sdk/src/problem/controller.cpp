@@ -60,6 +60,11 @@ std::unique_ptr<Controller> Controller::fromConfig(const ConfigNode& config, con
   } catch (const ModelError& e) {
     robot.failAt("urdf", e.what());
   }
+  if (robot.has("gravity")) {
+    const VectorX g = robot.vector("gravity", 3);
+    if (!g.allFinite()) robot.failAt("gravity", "expected 3 finite numbers");
+    model.gravity = g;
+  }
   robot.checkNoUnknownKeys();
   const double dt = config.get<double>("control_period", 0.001);
   if (!(dt > 0.0)) config.failAt("control_period", "must be positive");

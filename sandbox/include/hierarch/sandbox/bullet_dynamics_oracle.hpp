@@ -5,6 +5,7 @@
 // Hierarch's coordinates. Link damping and velocity clamping are switched off.
 #include "hierarch/model/model.hpp"
 #include "hierarch/sandbox/bullet_multibody_builder.hpp"
+#include "hierarch/sandbox/bullet_state_mapping.hpp"
 
 namespace hierarch::sandbox {
 
@@ -23,12 +24,9 @@ class BulletDynamicsOracle {
   VectorX nonLinearEffects(const VectorX& q, const VectorX& v, const MatrixX& mass_matrix);
 
  private:
-  void setState(const VectorX& q, const VectorX& v);
-  void applyForces(const VectorX& q, const VectorX& tau, bool gravity);
-
   const Model& model_;
   BulletMultiBody bullet_;
-  std::vector<int> body_link_;  ///< Hierarch body -> Bullet link (-1 for none / base).
+  BulletStateMapping mapping_;  ///< The Hierarch <-> Bullet conventions.
   btAlignedObjectArray<btScalar> scratch_r_;
   btAlignedObjectArray<btVector3> scratch_v_;
   btAlignedObjectArray<btMatrix3x3> scratch_m_;

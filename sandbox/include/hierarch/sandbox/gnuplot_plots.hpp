@@ -1,0 +1,35 @@
+#pragma once
+// PNG plots of a run, drawn by gnuplot from DIR/log.csv with a generated
+// script DIR/plots.gp. Without gnuplot on the PATH nothing is drawn and a
+// warning is returned: plotting never fails a run.
+#include <string>
+#include <vector>
+
+#include "hierarch/sandbox/simulation_log.hpp"
+#include "hierarch/spatial/spatial_vector.hpp"
+
+namespace hierarch::sandbox {
+
+struct PlotRequest {
+  std::string directory;  ///< Holds log.csv; the PNGs and plots.gp go there.
+  std::string title;
+  const SimulationLog* log = nullptr;
+  std::vector<int> task_errors, alphas, velocities, torques;  ///< column indices
+  VectorX velocity_limit, torque_limit;  ///< per plotted joint (inf: none)
+  int ee_x = -1, ee_z = -1;
+  std::string ee_frame;
+  int distance = -1;
+  double min_distance = 0.0;
+  int contact_force = -1;
+  double force_reference = 0.0;
+  int jerk_integral = -1;
+};
+
+struct PlotResult {
+  std::vector<std::string> files;
+  std::string warning;  ///< Non-empty when plots were skipped or gnuplot failed.
+};
+
+PlotResult drawPlots(const PlotRequest& request);
+
+}  // namespace hierarch::sandbox

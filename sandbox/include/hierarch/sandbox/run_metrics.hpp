@@ -1,0 +1,51 @@
+#pragma once
+// The summary of a closed-loop run (DIR/metrics.json): computed after the run
+// from the log, except the controller timings that the loop measures.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "hierarch/sandbox/scenario_director.hpp"
+#include "hierarch/sandbox/simulation_log.hpp"
+#include "hierarch/spatial/spatial_vector.hpp"
+
+namespace hierarch::sandbox {
+
+struct PhaseMetrics {
+  PhaseRecord phase;
+  /// Task -> mean error norm over the last 10% of the phase.
+  std::vector<std::pair<std::string, double>> steady_state_error;
+};
+
+struct RunMetrics {
+  std::string scenario, solver;
+  double sim_time = 0.0, wall_time = 0.0;
+  double mean_step_time_us = 0.0, max_step_time_us = 0.0;
+  double min_obstacle_distance = 0.0;  ///< NaN (null) without an obstacle
+  double max_abs_joint_velocity = 0.0;
+  double max_torque_violation = 0.0;
+  double integrated_jerk_total = 0.0;
+  double contact_force_rms_error = 0.0;  ///< NaN (null) without a force reference
+  std::vector<PhaseMetrics> phases;
+};
+
+/// What the metrics read from the log: the column indices and the bounds.
+struct MetricsColumns {
+  int time = -1;
+  std::vector<int> v, tau;    ///< actuated joint velocities and torques
+  VectorX torque_limit;       ///< per actuated joint (inf: none)
+  std::vector<std::pair<std::string, int>> task_errors;  ///< task name, column
+  int distance = -1;          ///< -1: no obstacle
+  int contact_force = -1;     ///< -1: no force reference
+  double force_reference = 0.0;
+  int jerk = -1, jerk_integral = -1;  ///< columns this function fills
+};
+
+/// Fills the jerk columns of the log and computes every metric but the names and timings.
+void computeRunMetrics(SimulationLog& log, const MetricsColumns& columns, const std::vector<PhaseRecord>& phases,
+                       double dt, RunMetrics& metrics);
+
+/// The JSON of metrics.json (exactly the documented keys).
+std::string metricsJson(const RunMetrics& metrics);
+
+}  // namespace hierarch::sandbox

@@ -1,0 +1,81 @@
+#pragma once
+// A closed-loop scenario (docs/sandbox.md): the controller configuration, the
+// simulated scene, and what happens when — a timeline of events and a small
+// finite-state machine whose states fire events on entry. loadScenario()
+// checks the file's own structure (keys, types); names that need the
+// controller or the scene (tasks, frames, objects) are checked by the
+// ScenarioDirector, and every error is a ConfigError "file:line: ...".
+#include <map>
+#include <string>
+#include <vector>
+
+#include "hierarch/config/config_node.hpp"
+#include "hierarch/sandbox/scene_object.hpp"
+
+namespace hierarch::sandbox {
+
+struct ScenarioEvent {
+  enum class Kind { SetTarget, Trajectory, Transition, Hierarchy, Insert, Delete };
+  Kind kind = Kind::SetTarget;
+  double at = 0.0;  ///< s; in a state's on_enter: after entering the state.
+  ConfigNode node;  ///< The event's YAML, for errors found later.
+  std::string task;
+  // set_target
+  VectorX value;
+  // trajectory (lemniscate)
+  Vector3 center = Vector3::Zero(), amplitude = Vector3::Zero();
+  double period = 1.0;
+  // transition / hierarchy / insert / delete
+  std::string task_j;
+  double to = 0.0;
+  double duration = 0.0;
+  std::vector<std::vector<std::string>> levels;
+  std::map<std::string, double> weights;
+  std::string name;  ///< hierarchy: the phase name ("" = "phase k")
+  int insert_level = -1;  ///< insert (non-GHC solvers): level to add the task at, -1 = a new lowest level
+};
+
+struct ContactCondition {
+  std::string frame, object;
+  double force_above = 0.0;
+};
+
+struct StateTransition {
+  std::string to;
+  double after = -1.0;  ///< s in the state; < 0: not a timed transition
+  bool on_contact = false;
+  ContactCondition contact;
+  ConfigNode node;
+};
+
+struct ScenarioState {
+  std::string name;
+  std::vector<ScenarioEvent> on_enter;
+  std::vector<StateTransition> transitions;
+  ConfigNode node;
+};
+
+struct Scenario {
+  std::string file;
+  std::string name;           ///< `name:` or the file's stem
+  ConfigNode controller;      ///< The controller configuration (robot.gravity set to 0 when gravity is off)
+  double duration = 1.0;
+  bool gravity = true;
+  std::vector<SceneObjectSpec> scene;
+  std::vector<ScenarioEvent> timeline;  ///< Sorted by `at` (stable).
+  std::vector<ScenarioState> states;    ///< The first one is the initial state.
+  bool has_force_reference = false;
+  ContactCondition force_reference;     ///< frame, object; force_above holds the reference value (N)
+  ConfigNode force_reference_node;
+  bool has_obstacle = false;            ///< `obstacle: {frame, object}` (a plane of the scene)
+  std::string obstacle_frame, obstacle_object;
+  ConfigNode obstacle_node;
+  std::string tracked_frame;            ///< `ee_frame:` for the path plot ("" = first cartesian task's frame)
+  ConfigNode root;
+};
+
+/// Throws ConfigError (file:line: what) on any structural mistake.
+Scenario loadScenario(const std::string& path);
+Scenario parseScenario(const ConfigNode& root);
+
+}  // namespace hierarch::sandbox

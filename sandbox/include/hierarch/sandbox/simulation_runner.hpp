@@ -1,0 +1,36 @@
+#pragma once
+// Runs a scenario in closed loop: builds the controller and the simulation
+// world, steps them together for the scenario's duration (the director firing
+// events), and writes DIR/log.csv, DIR/events.csv, DIR/metrics.json and the
+// plots. The loop itself does not allocate: the log rows are preallocated.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "hierarch/sandbox/run_metrics.hpp"
+
+namespace hierarch::sandbox {
+
+struct RunOptions {
+  std::string solver;       ///< Override the controller's solver.type ("" = keep).
+  std::string out_dir;      ///< "" = sandbox-out/<scenario name>
+  double duration = -1.0;   ///< > 0: replaces the scenario's duration.
+  bool plots = true;
+  /// Called about every 1% of the run with (sim time, duration).
+  std::function<void(double, double)> progress;
+};
+
+struct RunResult {
+  RunMetrics metrics;
+  std::string out_dir, log_csv, events_csv, metrics_json;
+  std::vector<std::string> plots;
+  std::string plot_warning;
+  std::vector<EventRecord> events;
+  int failed_steps = 0;  ///< Controller updates whose status was not optimal.
+  std::string first_failure;  ///< "t = ...: status: message" of the first one.
+};
+
+/// Throws ConfigError (file:line), ModelError or std::runtime_error.
+RunResult runScenario(const std::string& scenario_path, const RunOptions& options);
+
+}  // namespace hierarch::sandbox

@@ -1,0 +1,98 @@
+#pragma once
+// The closed-loop plant: a btMultiBodyDynamicsWorld (double precision) with
+// the robot built from its URDF (buildBulletMultiBody, colliders from the
+// URDF's collision geometry) and the scene objects. Torque control: each
+// period the caller reads (q, v), computes the torques, applies them, and the
+// world steps once with the fixed step `period`. The conversions between
+// Bullet and Hierarch's conventions are BulletStateMapping's. step() and the
+// queries do not allocate.
+#include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hierarch/model/model.hpp"
+#include "hierarch/problem/robot_state.hpp"
+#include "hierarch/sandbox/bullet_link_colliders.hpp"
+#include "hierarch/sandbox/bullet_multibody_builder.hpp"
+#include "hierarch/sandbox/bullet_state_mapping.hpp"
+#include "hierarch/sandbox/scene_object.hpp"
+#include "hierarch/sandbox/spring_table.hpp"
+
+namespace hierarch::sandbox {
+
+struct SimulationOptions {
+  double period = 0.001;  ///< Fixed Bullet step = the controller's control period (s).
+  bool gravity = true;    ///< The model's gravity vector, or none.
+  double robot_friction = 0.8;
+};
+
+class SimulationWorld {
+ public:
+  /// Throws std::runtime_error when Bullet is not built in double precision,
+  /// ModelError when the URDF does not match the model.
+  SimulationWorld(const Model& model, const std::string& urdf_path, const SimulationOptions& options);
+  ~SimulationWorld();
+  SimulationWorld(const SimulationWorld&) = delete;
+  SimulationWorld& operator=(const SimulationWorld&) = delete;
+
+  /// Adds a scene object; returns its index. Names must be unique.
+  int addObject(const SceneObjectSpec& spec);
+  int numObjects() const { return static_cast<int>(objects_.size()); }
+  int objectIndex(const std::string& name) const;  ///< -1 when absent
+  const SceneObjectSpec& object(int index) const { return objects_[index].spec; }
+  /// The spring table of object `index`, nullptr for other objects.
+  const SpringTable* springTable(int index) const { return objects_[index].table.get(); }
+
+  void setRobotState(const RobotState& state);
+  /// Writes q and v (already sized nq, nv).
+  void readRobotState(RobotState& state) const;
+  /// Actuated joint torques for the next step (size model.numActuated()).
+  void setTorques(const VectorX& tau);
+  /// One Bullet step of `period` with the torques and the spring forces.
+  void step();
+  double time() const { return time_; }
+  double period() const { return options_.period; }
+
+  /// Bullet link of a robot frame (a URDF link name); -1 the base; -2 unknown.
+  int robotLink(const std::string& frame) const { return mapping_.linkOfUrdfLink(frame); }
+  /// World pose of a robot frame's URDF link (from Bullet).
+  Transform linkPose(int robot_link) const { return mapping_.urdfLinkPose(*robot_.multibody, robot_link); }
+  /// Sum of the normal contact forces (N) between the object and one robot
+  /// link (robot_link >= -1) or the whole robot (robot_link = kAllLinks), from
+  /// the dispatcher's persistent manifolds of the last step.
+  static constexpr int kAllLinks = -100;
+  double normalContactForce(int robot_link, int object) const;
+  /// Contact points (within the processing threshold) that involve the robot.
+  int robotContactPoints() const;
+  /// Signed distance of a point to a plane object (positive on its normal's side).
+  double planeDistance(const Vector3& point, int object) const;
+
+ private:
+  struct Object {
+    SceneObjectSpec spec;
+    std::unique_ptr<btCollisionShape> shape;
+    std::unique_ptr<btCollisionObject> body;
+    std::unique_ptr<SpringTable> table;
+    const btCollisionObject* collider = nullptr;
+  };
+
+  const Model& model_;
+  SimulationOptions options_;
+  std::unique_ptr<btDefaultCollisionConfiguration> collision_config_;
+  std::unique_ptr<btCollisionDispatcher> dispatcher_;
+  std::unique_ptr<btBroadphaseInterface> broadphase_;
+  std::unique_ptr<btMultiBodyConstraintSolver> solver_;
+  std::unique_ptr<btMultiBodyDynamicsWorld> world_;
+  BulletMultiBody robot_;
+  BulletStateMapping mapping_;
+  BulletLinkColliders colliders_;
+  std::vector<Object> objects_;
+  VectorX tau_;
+  double time_ = 0.0;
+};
+
+}  // namespace hierarch::sandbox

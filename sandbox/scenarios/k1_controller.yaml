@@ -1,0 +1,57 @@
+# Controller of scenario K1 (k1_priority_switching.yaml): the KUKA LWR4 with
+# three tasks — end effector (1), elbow (2), posture (3) — under GHC, with
+# |qdot| <= 1 rad/s, |tau| <= 2 N m and an obstacle plane the end effector
+# may not cross (min distance 0.02 m). Gravity is switched off by the scenario.
+robot:
+  urdf: ../models/kuka_lwr4.urdf
+  base: fixed
+control_period: 0.001
+
+initial_state:
+  joints: {lwr_joint_2: 0.6, lwr_joint_4: -1.2, lwr_joint_6: 0.5}
+
+tasks:
+  - name: end_effector
+    type: cartesian
+    frame: lwr_ee
+    mode: position
+    target: [-0.2, 0.0, 0.3]     # behind the obstacle plane x = -0.4: unreachable
+    kp: 30
+    kd: 20
+  - name: elbow
+    type: cartesian
+    frame: lwr_elbow
+    mode: position
+    target: [0.0, 0.0, 0.65]
+    kp: 30
+    kd: 20
+  - name: posture
+    type: posture                # all seven joints, target: the initial configuration
+    target: [0, 0.6, 0, -1.2, 0, 0.5, 0]
+    kp: 30
+    kd: 20
+
+constraints:
+  - name: dynamics
+    type: equation-of-motion
+  # No joint-position-limits: its one-period bound needs decelerations that
+  # |tau| <= 2 N m cannot give (the problem turns infeasible near a limit).
+  - name: joint_velocities
+    type: joint-velocity-limits
+    limit: 1.0
+  - name: torques
+    type: torque-limits
+    limit: 2.0
+  - name: obstacle
+    type: obstacle-plane        # keep lwr_ee on the side x <= -0.4 (n = -x), 0.02 m away
+    frame: lwr_ee
+    normal: [-1, 0, 0]
+    offset: 0.4
+    min_distance: 0.02
+    influence_distance: 0.15
+    gain: 0.5
+
+solver:
+  type: ghc
+  levels: [[elbow], [end_effector], [posture]]
+  regularization: 0.01

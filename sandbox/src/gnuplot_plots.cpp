@@ -1,0 +1,120 @@
+#include "hierarch/sandbox/gnuplot_plots.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace hierarch::sandbox {
+namespace {
+
+std::string quoted(const std::string& s) {
+  std::string out = "'";
+  for (const char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string title(const SimulationLog& log, int c) {
+  return log.columnName(c);  // the terminal is noenhanced: no markup in names
+}
+
+/// "plot" clause for a set of columns against time (column 1).
+std::string series(const std::string& data, const SimulationLog& log, const std::vector<int>& cols) {
+  std::ostringstream s;
+  for (std::size_t k = 0; k < cols.size(); ++k)
+    s << (k ? ", " : "") << data << " using 1:" << cols[k] + 1 << " with lines title " << quoted(title(log, cols[k]));
+  return s.str();
+}
+
+/// Dashed +-bound lines (distinct values only).
+std::string bounds(const VectorX& limit) {
+  std::ostringstream s;
+  std::vector<double> seen;
+  for (int k = 0; k < limit.size(); ++k) {
+    const double b = limit[k];
+    if (!std::isfinite(b)) continue;
+    bool dup = false;
+    for (const double x : seen) dup = dup || std::abs(x - b) < 1e-12;
+    if (dup) continue;
+    seen.push_back(b);
+    s << ", " << b << " with lines dt 2 lc rgb 'black' title " << quoted(seen.size() == 1 ? "bounds" : "")
+      << ", " << -b << " with lines dt 2 lc rgb 'black' notitle";
+  }
+  return s.str();
+}
+
+}  // namespace
+
+PlotResult drawPlots(const PlotRequest& r) {
+  PlotResult result;
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+    result.warning = "gnuplot not found: plots skipped";
+    return result;
+  }
+  const bool cairo = std::system("gnuplot -e 'set terminal pngcairo' >/dev/null 2>&1") == 0;
+  const std::filesystem::path dir = std::filesystem::absolute(r.directory);
+  const std::string data = quoted((dir / "log.csv").string());
+  const SimulationLog& log = *r.log;
+  std::ostringstream gp;
+  gp << "set datafile separator ','\nset datafile columnheaders\nset grid\nset key outside right\n"
+     << "set terminal " << (cairo ? "pngcairo" : "png") << " size 1280,720 noenhanced\n";
+  auto output = [&](const std::string& name) {
+    const std::string path = (dir / name).string();
+    gp << "set output " << quoted(path) << "\n";
+    result.files.push_back(path);
+  };
+  // 1. Task errors and alphas.
+  output("task_errors.png");
+  gp << "set multiplot layout 2,1 title " << quoted(r.title) << "\n"
+     << "set ylabel 'task error norm'\nset xlabel ''\nplot " << series(data, log, r.task_errors) << "\n"
+     << "set ylabel 'alpha'\nset xlabel 'time (s)'\nset yrange [-0.05:1.05]\n";
+  if (!r.alphas.empty())
+    gp << "plot " << series(data, log, r.alphas) << "\n";
+  else
+    gp << "set label 1 'no alphas (not a GHC solver)' at graph 0.5,0.5 center\nplot NaN notitle\nunset label 1\n";
+  gp << "unset yrange\nunset multiplot\n";
+  // 2. Joint velocities, 3. torques.
+  output("joint_velocities.png");
+  gp << "set title 'joint velocities'\nset xlabel 'time (s)'\nset ylabel 'rad/s'\nplot "
+     << series(data, log, r.velocities) << bounds(r.velocity_limit) << "\n";
+  output("torques.png");
+  gp << "set title 'joint torques'\nset ylabel 'N m'\nplot " << series(data, log, r.torques) << bounds(r.torque_limit)
+     << "\n";
+  // 4. End-effector path.
+  if (r.ee_x >= 0 && r.ee_z >= 0) {
+    output("ee_path.png");
+    gp << "set title " << quoted(r.ee_frame + " path (x-z)") << "\nset xlabel 'x (m)'\nset ylabel 'z (m)'\n"
+       << "set size ratio -1\nplot " << data << " using " << r.ee_x + 1 << ":" << r.ee_z + 1
+       << " with lines title " << quoted(r.ee_frame) << "\nset size noratio\n";
+  }
+  gp << "set xlabel 'time (s)'\n";
+  // 5. Obstacle distance.
+  if (r.distance >= 0) {
+    output("obstacle_distance.png");
+    gp << "set title 'obstacle distance'\nset ylabel 'm'\nplot " << data << " using 1:" << r.distance + 1
+       << " with lines title 'distance', " << r.min_distance << " with lines dt 2 lc rgb 'red' title 'min distance'\n";
+  }
+  // 6. Contact force against its reference.
+  if (r.contact_force >= 0) {
+    output("contact_force.png");
+    gp << "set title 'contact force'\nset ylabel 'N'\nplot " << data << " using 1:" << r.contact_force + 1
+       << " with lines title 'measured', " << r.force_reference << " with lines dt 2 title 'reference'\n";
+  }
+  // 7. Integrated |jerk|.
+  if (r.jerk_integral >= 0) {
+    output("jerk.png");
+    gp << "set title 'integrated |jerk|'\nset ylabel 'rad/s^2'\nplot " << data << " using 1:" << r.jerk_integral + 1
+       << " with lines title 'int sum |dddq| dt'\n";
+  }
+  gp << "unset output\n";
+  const std::string script = (dir / "plots.gp").string();
+  std::ofstream(script) << gp.str();
+  const std::string command = "gnuplot " + quoted(script) + " > " + quoted((dir / "plots.log").string()) + " 2>&1";
+  if (std::system(command.c_str()) != 0) {
+    result.warning = "gnuplot failed (see " + (dir / "plots.log").string() + "): some plots may be missing";
+  }
+  return result;
+}
+
+}  // namespace hierarch::sandbox

@@ -1,0 +1,275 @@
+// loadScenario / parseScenario: the scenario YAML (docs/sandbox.md) into a Scenario.
+#include <algorithm>
+#include <filesystem>
+
+#include "hierarch/sandbox/scenario.hpp"
+
+namespace hierarch::sandbox {
+namespace {
+
+const char* const kEventKinds[] = {"set_target", "trajectory", "transition", "hierarchy", "insert", "delete"};
+
+std::string fmt(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
+double positive(const ConfigNode& node, const std::string& key, double fallback, bool allow_zero) {
+  const double x = node.get<double>(key, fallback);
+  if (!(allow_zero ? x >= 0.0 : x > 0.0)) node.failAt(key, std::string("must be ") + (allow_zero ? ">= 0" : "> 0") + ", got " + fmt(x));
+  return x;
+}
+
+std::vector<std::vector<std::string>> readLevels(const ConfigNode& node, const std::string& key) {
+  const ConfigNode levels = node.child(key);
+  if (!levels.valid() || !levels.isSequence() || levels.yaml().size() == 0)
+    node.failAt(key, "expected a list of levels, e.g. [[a], [b, c]]");
+  std::vector<std::vector<std::string>> out;
+  for (const YAML::Node& level : levels.yaml()) {
+    std::vector<std::string> names;
+    try {
+      if (level.IsSequence())
+        for (const YAML::Node& n : level) names.push_back(n.as<std::string>());
+      else
+        names.push_back(level.as<std::string>());
+    } catch (const YAML::Exception&) {
+      node.failAt(key, "expected task names");
+    }
+    if (names.empty()) node.failAt(key, "a level is empty");
+    out.push_back(names);
+  }
+  return out;
+}
+
+ScenarioEvent parseEvent(const ConfigNode& node, bool in_state) {
+  if (!node.isMap()) node.fail("an event must be a map: {at: t, <kind>: {...}}");
+  ScenarioEvent e;
+  e.node = node;
+  e.at = in_state ? node.get<double>("at", 0.0) : node.get<double>("at");
+  if (!(e.at >= 0.0)) node.failAt("at", "must be >= 0");
+  std::vector<std::string> kinds;
+  for (const char* k : kEventKinds)
+    if (node.has(k)) kinds.push_back(k);
+  if (kinds.size() != 1) {
+    node.checkNoUnknownKeys();
+    node.fail(kinds.empty() ? "no event: expected one of set_target, trajectory, transition, hierarchy, insert, delete"
+                            : "more than one event in one entry ('" + kinds[0] + "', '" + kinds[1] + "')");
+  }
+  const std::string kind = kinds[0];
+  const ConfigNode body = node.child(kind, kind);
+  if (!body.isMap()) node.failAt(kind, "expected a map");
+  if (kind == "set_target") {
+    e.kind = ScenarioEvent::Kind::SetTarget;
+    e.task = body.get<std::string>("task");
+    e.value = body.vector("value", -1);
+  } else if (kind == "trajectory") {
+    e.kind = ScenarioEvent::Kind::Trajectory;
+    e.task = body.get<std::string>("task");
+    const std::string type = body.get<std::string>("type", "lemniscate");
+    if (type != "lemniscate") body.failAt("type", "unknown trajectory type '" + type + "'; known: lemniscate");
+    e.center = body.vector("center", 3);
+    e.amplitude = body.vector("amplitude", 3);
+    e.period = positive(body, "period", 1.0, false);
+  } else if (kind == "transition") {
+    e.kind = ScenarioEvent::Kind::Transition;
+    e.task = body.get<std::string>("task_i");
+    e.task_j = body.get<std::string>("task_j");
+    e.to = body.get<double>("to");
+    if (!(e.to >= 0.0 && e.to <= 1.0)) body.failAt("to", "alpha must be in [0, 1], got " + fmt(e.to));
+    e.duration = positive(body, "duration", 1.0, true);
+  } else if (kind == "hierarchy") {
+    e.kind = ScenarioEvent::Kind::Hierarchy;
+    e.levels = readLevels(body, "levels");
+    e.duration = positive(body, "duration", 1.0, true);
+    e.name = body.get<std::string>("name", "");
+    const ConfigNode weights = body.child("weights");
+    if (weights.valid()) {
+      if (!weights.isMap()) body.failAt("weights", "expected a map {task: weight}");
+      for (const auto& [task, w] : weights.entries()) {
+        double value = 0.0;
+        try {
+          value = w.yaml().as<double>();
+        } catch (const YAML::Exception&) {
+          w.fail("weights: '" + task + "': expected a number");
+        }
+        if (!(value >= 0.0)) w.fail("weights: '" + task + "': must be >= 0");
+        e.weights[task] = value;
+      }
+    }
+  } else {  // insert / delete
+    e.kind = kind == "insert" ? ScenarioEvent::Kind::Insert : ScenarioEvent::Kind::Delete;
+    e.task = body.get<std::string>("task");
+    e.duration = positive(body, "duration", 1.0, true);
+    if (e.kind == ScenarioEvent::Kind::Insert) e.insert_level = body.get<int>("level", -1);
+  }
+  body.checkNoUnknownKeys();
+  node.checkNoUnknownKeys();
+  return e;
+}
+
+SceneObjectSpec parseObject(const ConfigNode& node) {
+  if (!node.isMap()) node.fail("a scene object must be a map with 'name' and 'type'");
+  SceneObjectSpec s;
+  s.line = node.line();
+  s.name = node.get<std::string>("name");
+  const ConfigNode named = node.withContext("scene object '" + s.name + "'");
+  const std::string type = named.get<std::string>("type");
+  s.collision = named.get<bool>("collision", true);
+  s.friction = positive(named, "friction", 0.8, true);
+  if (type == "plane") {
+    s.type = SceneObjectSpec::Type::Plane;
+    s.normal = named.vector("normal", 3, Vector3::UnitZ());
+    if (s.normal.norm() < 1e-12) named.failAt("normal", "must not be zero");
+    s.normal.normalize();
+    s.offset = named.get<double>("offset", 0.0);
+  } else if (type == "box") {
+    s.type = SceneObjectSpec::Type::Box;
+    s.size = named.vector("size", 3);
+    if (!(s.size.minCoeff() > 0.0)) named.failAt("size", "every extent must be > 0");
+    const VectorX pose = named.vector("pose", -1);
+    if (pose.size() != 3 && pose.size() != 7)
+      named.failAt("pose", "expected [x y z] or [x y z qx qy qz qw], got " + std::to_string(pose.size()) + " numbers");
+    s.pose.translation = pose.head<3>();
+    if (pose.size() == 7) {
+      const Eigen::Quaterniond q(pose[6], pose[3], pose[4], pose[5]);
+      if (q.norm() < 1e-9) named.failAt("pose", "the quaternion must not be zero");
+      s.pose.rotation = q.normalized().toRotationMatrix();
+    }
+  } else if (type == "spring_table") {
+    s.type = SceneObjectSpec::Type::SpringTable;
+    SpringTableSpec& t = s.table;
+    const VectorX base = named.vector("position", -1, VectorX::Zero(2));
+    if (base.size() != 2 && base.size() != 3) named.failAt("position", "expected [x y] or [x y z]");
+    t.base.head<2>() = base.head<2>();
+    t.base.z() = base.size() == 3 ? base[2] : 0.0;
+    t.rest_height = positive(named, "rest_height", t.rest_height, false);
+    t.initial_height = named.has("initial_height") ? positive(named, "initial_height", 0.0, false) : -1.0;
+    t.top_size = named.vector("top_size", 3, t.top_size);
+    if (!(t.top_size.minCoeff() > 0.0)) named.failAt("top_size", "every extent must be > 0");
+    t.top_mass = positive(named, "top_mass", t.top_mass, false);
+    t.stiffness = positive(named, "stiffness", t.stiffness, false);
+    t.damping = positive(named, "damping", t.damping, true);
+  } else {
+    named.failAt("type", "unknown scene object type '" + type + "'; known: plane, box, spring_table");
+  }
+  named.checkNoUnknownKeys();
+  return s;
+}
+
+ContactCondition parseContact(const ConfigNode& node, const std::string& value_key) {
+  if (!node.isMap()) node.fail("expected a map {frame, object, " + value_key + "}");
+  ContactCondition c;
+  c.frame = node.get<std::string>("frame");
+  c.object = node.get<std::string>("object");
+  c.force_above = node.get<double>(value_key, 0.0);
+  node.checkNoUnknownKeys();
+  return c;
+}
+
+ConfigNode controllerConfig(const ConfigNode& root, bool gravity) {
+  const ConfigNode c = root.child("controller", "controller");
+  if (!c.valid()) root.fail("missing required key 'controller' (a controller YAML path or an inline mapping)");
+  ConfigNode config;
+  if (c.isScalar()) {
+    std::filesystem::path path = root.get<std::string>("controller");
+    if (path.is_relative()) path = std::filesystem::path(root.directory()) / path;
+    try {
+      config = ConfigNode::loadFile(path.lexically_normal().string());
+    } catch (const ConfigError& e) {
+      root.failAt("controller", e.what());
+    }
+  } else if (c.isMap()) {
+    config = ConfigNode(c.yaml(), root.file(), "");
+  } else {
+    root.failAt("controller", "expected a file path or a mapping");
+  }
+  if (!gravity) {
+    YAML::Node yaml = config.yaml();
+    if (yaml.IsMap() && yaml["robot"].IsMap() && !yaml["robot"]["gravity"].IsDefined()) {
+      YAML::Node zero(YAML::NodeType::Sequence);
+      zero.push_back(0.0);
+      zero.push_back(0.0);
+      zero.push_back(0.0);
+      yaml["robot"]["gravity"] = zero;
+    }
+  }
+  return config;
+}
+
+}  // namespace
+
+Scenario parseScenario(const ConfigNode& root) {
+  if (!root.isMap()) root.fail("a scenario must be a map (controller, duration, gravity, scene, timeline, states)");
+  Scenario s;
+  s.root = root;
+  s.file = root.file();
+  s.name = root.get<std::string>("name", std::filesystem::path(root.file()).stem().string());
+  s.duration = positive(root, "duration", 1.0, false);
+  s.gravity = root.get<bool>("gravity", true);
+  s.controller = controllerConfig(root, s.gravity);
+  for (const ConfigNode& o : root.sequence("scene", "scene object")) s.scene.push_back(parseObject(o));
+  {
+    // Sorted by time through an index: assigning a YAML::Node (inside
+    // ConfigNode) rewrites the tree it refers to, so events are only ever
+    // copy-constructed, never assigned.
+    std::vector<ScenarioEvent> events;
+    for (const ConfigNode& e : root.sequence("timeline", "timeline event")) events.push_back(parseEvent(e, false));
+    std::vector<std::size_t> order(events.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return events[a].at < events[b].at; });
+    s.timeline.reserve(events.size());
+    for (const std::size_t i : order) s.timeline.push_back(events[i]);
+  }
+  for (const ConfigNode& st : root.sequence("states", "state")) {
+    if (!st.isMap()) st.fail("a state must be a map {name, on_enter, transitions}");
+    ScenarioState state;
+    state.node = st;
+    state.name = st.get<std::string>("name");
+    const ConfigNode named = st.withContext("state '" + state.name + "'");
+    for (const ScenarioState& other : s.states)
+      if (other.name == state.name) named.failAt("name", "duplicate state '" + state.name + "'");
+    for (const ConfigNode& e : named.sequence("on_enter", "state '" + state.name + "': event"))
+      state.on_enter.push_back(parseEvent(e, true));
+    for (const ConfigNode& t : named.sequence("transitions", "state '" + state.name + "': transition")) {
+      if (!t.isMap()) t.fail("a transition must be a map {to, after | on_contact}");
+      StateTransition tr;
+      tr.node = t;
+      tr.to = t.get<std::string>("to");
+      const bool timed = t.has("after"), contact = t.has("on_contact");
+      if (timed == contact) t.fail("a transition needs exactly one of 'after' and 'on_contact'");
+      if (timed) tr.after = positive(t, "after", 0.0, true);
+      if (contact) {
+        tr.on_contact = true;
+        tr.contact = parseContact(t.child("on_contact", t.context() + ": on_contact"), "force_above");
+      }
+      t.checkNoUnknownKeys();
+      state.transitions.push_back(tr);
+    }
+    named.checkNoUnknownKeys();
+    s.states.push_back(state);
+  }
+  for (const ScenarioState& st : s.states)
+    for (const StateTransition& tr : st.transitions)
+      if (std::none_of(s.states.begin(), s.states.end(), [&](const ScenarioState& x) { return x.name == tr.to; }))
+        tr.node.failAt("to", "unknown state '" + tr.to + "'");
+  if (root.has("force_reference")) {
+    s.force_reference_node = root.child("force_reference", "force_reference");
+    s.force_reference = parseContact(s.force_reference_node, "value");
+    s.has_force_reference = true;
+  }
+  if (root.has("obstacle")) {
+    s.obstacle_node = root.child("obstacle", "obstacle");
+    const ContactCondition o = parseContact(s.obstacle_node, "unused");
+    s.has_obstacle = true;
+    s.obstacle_frame = o.frame;
+    s.obstacle_object = o.object;
+  }
+  s.tracked_frame = root.get<std::string>("ee_frame", "");
+  root.checkNoUnknownKeys();
+  return s;
+}
+
+Scenario loadScenario(const std::string& path) { return parseScenario(ConfigNode::loadFile(path)); }
+
+}  // namespace hierarch::sandbox

@@ -1,0 +1,319 @@
+#include "hierarch/sandbox/simulation_runner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include "hierarch/config/closest_name.hpp"
+#include "hierarch/problem/controller.hpp"
+#include "hierarch/sandbox/gnuplot_plots.hpp"
+#include "hierarch/sandbox/scenario_director.hpp"
+#include "hierarch/sandbox/simulation_world.hpp"
+
+namespace hierarch::sandbox {
+namespace {
+
+
+/// The controller's constraint node of a type ("" name when absent).
+ConfigNode constraintOfType(const ConfigNode& controller, const std::string& type) {
+  const YAML::Node list = controller.yaml()["constraints"];
+  if (list.IsSequence())
+    for (const YAML::Node& c : list)
+      if (c.IsMap() && c["type"].IsScalar() && c["type"].as<std::string>() == type)
+        return ConfigNode(c, controller.file(), "constraint");
+  return ConfigNode();
+}
+
+/// Per actuated joint: the URDF value, replaced by a constraint's `limit`
+/// override (a number, a list per actuated joint, or {joint: value}).
+VectorX jointBounds(const Model& model, const VectorX& urdf_values, const ConfigNode& constraint) {
+  const int na = model.numActuated(), off = model.actuatedOffset();
+  VectorX out = urdf_values.segment(off, na);
+  if (!constraint.valid() || !constraint.has("limit")) return out;
+  const YAML::Node limit = constraint.yaml()["limit"];
+  if (limit.IsScalar()) {
+    out.setConstant(limit.as<double>());
+  } else if (limit.IsSequence()) {
+    for (int k = 0; k < na && k < static_cast<int>(limit.size()); ++k) out[k] = limit[k].as<double>();
+  } else if (limit.IsMap()) {
+    for (const auto& kv : limit) {
+      const int body = model.jointBodyIndex(kv.first.as<std::string>());
+      out[model.bodies[body].idx_v - off] = kv.second.as<double>();
+    }
+  }
+  return out;
+}
+
+std::string firstCartesianFrame(const ConfigNode& controller) {
+  const YAML::Node tasks = controller.yaml()["tasks"];
+  if (tasks.IsSequence())
+    for (const YAML::Node& t : tasks)
+      if (t.IsMap() && t["type"].IsScalar() && t["type"].as<std::string>() == "cartesian" && t["frame"].IsScalar())
+        return t["frame"].as<std::string>();
+  return "";
+}
+
+std::vector<std::string> allTaskNames(const ConfigNode& controller) {
+  std::vector<std::string> out;
+  const YAML::Node tasks = controller.yaml()["tasks"];
+  if (tasks.IsSequence())
+    for (const YAML::Node& t : tasks)
+      if (t.IsMap() && t["name"].IsScalar()) out.push_back(t["name"].as<std::string>());
+  return out;
+}
+
+struct Obstacle {
+  bool present = false;
+  int link = -2;
+  std::string frame;
+  Vector3 normal = Vector3::UnitZ();
+  double offset = 0.0, min_distance = 0.0;
+};
+
+}  // namespace
+
+RunResult runScenario(const std::string& scenario_path, const RunOptions& options) {
+  Scenario scenario = loadScenario(scenario_path);
+  if (options.duration > 0.0) scenario.duration = options.duration;
+  ControllerOverrides overrides;
+  overrides.solver = options.solver;
+  std::unique_ptr<Controller> controller = Controller::fromConfig(scenario.controller, overrides);
+  const Model& model = controller->model();
+  const double dt = controller->controlPeriod();
+
+  SimulationOptions sim_options;
+  sim_options.period = dt;
+  sim_options.gravity = scenario.gravity;
+  SimulationWorld world(model, model.source, sim_options);
+  for (const SceneObjectSpec& spec : scenario.scene) {
+    if (world.objectIndex(spec.name) >= 0)
+      throw ConfigError(scenario.file + ":" + std::to_string(spec.line) + ": scene object '" + spec.name +
+                        "' declared twice");
+    world.addObject(spec);
+  }
+  std::vector<std::string> object_names;
+  for (int i = 0; i < world.numObjects(); ++i) object_names.push_back(world.object(i).name);
+  auto frame_link = [&](const ConfigNode& node, const std::string& frame) {
+    const int link = world.robotLink(frame);
+    if (link < -1) node.failAt("frame", "unknown robot frame '" + frame + "'");
+    return link;
+  };
+  auto object_index = [&](const ConfigNode& node, const std::string& name) {
+    const int o = world.objectIndex(name);
+    if (o < 0) node.failAt("object", "unknown scene object '" + name + "'" + closestNameSuffix(name, object_names));
+    return o;
+  };
+
+  // Obstacle distance: the scenario's `obstacle` plane, else the controller's obstacle-plane constraint.
+  Obstacle obstacle;
+  if (scenario.has_obstacle) {
+    obstacle.present = true;
+    obstacle.frame = scenario.obstacle_frame;
+    obstacle.link = frame_link(scenario.obstacle_node, obstacle.frame);
+    const int o = object_index(scenario.obstacle_node, scenario.obstacle_object);
+    if (world.object(o).type != SceneObjectSpec::Type::Plane)
+      scenario.obstacle_node.failAt("object", "'" + scenario.obstacle_object + "' is not a plane");
+    obstacle.normal = world.object(o).normal;
+    obstacle.offset = world.object(o).offset;
+  } else if (const ConfigNode c = constraintOfType(scenario.controller, "obstacle-plane"); c.valid()) {
+    obstacle.present = true;
+    obstacle.frame = c.get<std::string>("frame");
+    obstacle.link = frame_link(c, obstacle.frame);
+    obstacle.normal = c.vector("normal", 3).normalized();
+    obstacle.offset = c.get<double>("offset", 0.0);
+    obstacle.min_distance = c.get<double>("min_distance", 0.0);
+  }
+  int force_link = -2, force_object = -1;
+  if (scenario.has_force_reference) {
+    force_link = frame_link(scenario.force_reference_node, scenario.force_reference.frame);
+    force_object = object_index(scenario.force_reference_node, scenario.force_reference.object);
+  }
+  std::string tracked = scenario.tracked_frame.empty()
+                            ? (obstacle.present ? obstacle.frame : firstCartesianFrame(scenario.controller))
+                            : scenario.tracked_frame;
+  const int tracked_link = tracked.empty() ? -2 : world.robotLink(tracked);
+  if (!scenario.tracked_frame.empty() && tracked_link < -1)
+    scenario.root.failAt("ee_frame", "unknown robot frame '" + tracked + "'");
+
+  ScenarioDirector director(scenario, *controller, world);
+
+  // --- Log columns ---------------------------------------------------------
+  SimulationLog log;
+  MetricsColumns mc;
+  mc.time = log.addColumn("time");
+  const int phase_col = log.addColumn("phase");
+  std::vector<int> q_cols, v_cols, tau_cols;
+  for (int i = 0; i < model.nq; ++i) {
+    std::string name = "q" + std::to_string(i);
+    for (const Body& b : model.bodies)
+      if (b.nq == 1 && b.idx_q == i) name = "q_" + b.joint_name;
+    q_cols.push_back(log.addColumn(name));
+  }
+  for (int i = 0; i < model.nv; ++i) v_cols.push_back(log.addColumn("v_" + model.velocity_names[i]));
+  for (int k = 0; k < model.numActuated(); ++k)
+    tau_cols.push_back(log.addColumn("tau_" + model.velocity_names[model.actuatedOffset() + k]));
+  const std::vector<std::string> task_names = allTaskNames(scenario.controller);
+  std::vector<int> err_cols;
+  for (const std::string& t : task_names) {
+    err_cols.push_back(log.addColumn("err_" + t));
+    mc.task_errors.emplace_back(t, err_cols.back());
+  }
+  struct AlphaColumn {
+    int i, j, col;
+  };
+  std::vector<AlphaColumn> alpha_cols;
+  if (director.isGhc())
+    for (int i = 0; i < controller->numTasks(); ++i)
+      for (int j = i; j < controller->numTasks(); ++j)
+        alpha_cols.push_back({i, j, log.addColumn("alpha_" + controller->task(i).name() + "_" + controller->task(j).name())});
+  std::vector<int> force_cols;
+  for (int o = 0; o < world.numObjects(); ++o) force_cols.push_back(log.addColumn("force_" + world.object(o).name));
+  std::vector<int> table_cols;
+  for (int o = 0; o < world.numObjects(); ++o)
+    if (world.springTable(o)) table_cols.push_back(log.addColumn("table_height_" + world.object(o).name));
+  if (obstacle.present) mc.distance = log.addColumn("obstacle_distance");
+  if (scenario.has_force_reference) mc.contact_force = log.addColumn("contact_force");
+  mc.force_reference = scenario.force_reference.force_above;
+  const int ee_x = tracked_link >= -1 ? log.addColumn("ee_x") : -1;
+  const int ee_y = tracked_link >= -1 ? log.addColumn("ee_y") : -1;
+  const int ee_z = tracked_link >= -1 ? log.addColumn("ee_z") : -1;
+  const int contacts_col = log.addColumn("robot_contact_points");
+  const int iterations_col = log.addColumn("qp_iterations");
+  const int step_col = log.addColumn("step_time_us");
+  const int status_col = log.addColumn("status_ok");
+  mc.jerk = log.addColumn("jerk_abs");
+  mc.jerk_integral = log.addColumn("jerk_integral");
+  for (int k = 0; k < model.numActuated(); ++k) {
+    mc.v.push_back(v_cols[model.actuatedOffset() + k]);
+    mc.tau.push_back(tau_cols[k]);
+  }
+  mc.torque_limit = jointBounds(model, model.effort_limit, constraintOfType(scenario.controller, "torque-limits"));
+  const VectorX velocity_bound =
+      jointBounds(model, model.velocity_limit, constraintOfType(scenario.controller, "joint-velocity-limits"));
+
+  const int steps = static_cast<int>(std::llround(scenario.duration / dt));
+  log.reserve(steps);
+
+  // Task error column -> index in Command::tasks, recomputed when the task set changes.
+  std::vector<int> err_source(task_names.size(), -1);
+  int structure_seen = -1;
+
+  // --- The loop ------------------------------------------------------------
+  RobotState state = controller->initialState();
+  world.setRobotState(state);
+  RunResult result;
+  double step_sum = 0.0, step_max = 0.0;
+  const auto wall_start = std::chrono::steady_clock::now();
+  const int progress_every = std::max(1, steps / 100);
+  for (int k = 0; k < steps; ++k) {
+    const double t = k * dt;
+    world.readRobotState(state);
+    director.beforeUpdate(t);
+    const auto t0 = std::chrono::steady_clock::now();
+    const Command& cmd = controller->update(state, t);
+    const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    step_sum += us;
+    step_max = std::max(step_max, us);
+    if (cmd.status != SolveStatus::Optimal && result.failed_steps++ == 0)
+      result.first_failure = "t = " + std::to_string(t) + " s: " + toString(cmd.status) + ": " + cmd.message;
+    world.setTorques(cmd.tau);
+    world.step();
+
+    if (director.structureVersion() != structure_seen) {
+      structure_seen = director.structureVersion();
+      for (std::size_t c = 0; c < task_names.size(); ++c) {
+        err_source[c] = -1;
+        for (std::size_t s = 0; s < cmd.tasks.size(); ++s)
+          if (cmd.tasks[s].name == task_names[c]) err_source[c] = static_cast<int>(s);
+      }
+    }
+    double* row = log.appendRow();
+    row[mc.time] = t;
+    row[phase_col] = director.currentPhase();
+    for (int i = 0; i < model.nq; ++i) row[q_cols[i]] = state.q[i];
+    for (int i = 0; i < model.nv; ++i) row[v_cols[i]] = state.v[i];
+    for (int i = 0; i < model.numActuated(); ++i) row[tau_cols[i]] = cmd.tau[i];
+    for (std::size_t c = 0; c < err_cols.size(); ++c)
+      if (err_source[c] >= 0) row[err_cols[c]] = cmd.tasks[err_source[c]].error;
+    for (const AlphaColumn& a : alpha_cols) row[a.col] = director.alphas().value(a.i, a.j, t);
+    for (int o = 0; o < world.numObjects(); ++o) row[force_cols[o]] = world.normalContactForce(SimulationWorld::kAllLinks, o);
+    for (int o = 0, n = 0; o < world.numObjects(); ++o)
+      if (const SpringTable* table = world.springTable(o)) row[table_cols[n++]] = table->height();
+    if (obstacle.present)
+      row[mc.distance] = obstacle.normal.dot(world.linkPose(obstacle.link).translation) - obstacle.offset;
+    if (scenario.has_force_reference) row[mc.contact_force] = world.normalContactForce(force_link, force_object);
+    if (ee_x >= 0) {
+      const Vector3 p = world.linkPose(tracked_link).translation;
+      row[ee_x] = p.x(), row[ee_y] = p.y(), row[ee_z] = p.z();
+    }
+    row[contacts_col] = world.robotContactPoints();
+    row[iterations_col] = cmd.iterations;
+    row[step_col] = us;
+    row[status_col] = cmd.status == SolveStatus::Optimal ? 1.0 : 0.0;
+    if (options.progress && (k % progress_every == 0)) options.progress(t, scenario.duration);
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  director.finish(steps * dt);
+  if (options.progress) options.progress(steps * dt, scenario.duration);
+
+  // --- Outputs -------------------------------------------------------------
+  RunMetrics& m = result.metrics;
+  m.scenario = scenario.name;
+  m.solver = controller->solver().type();
+  m.sim_time = steps * dt;
+  m.wall_time = wall;
+  m.mean_step_time_us = steps > 0 ? step_sum / steps : 0.0;
+  m.max_step_time_us = step_max;
+  computeRunMetrics(log, mc, director.phases(), dt, m);
+
+  result.out_dir = options.out_dir.empty() ? (std::filesystem::path("sandbox-out") / scenario.name).string() : options.out_dir;
+  std::filesystem::create_directories(result.out_dir);
+  const std::filesystem::path dir(result.out_dir);
+  result.log_csv = (dir / "log.csv").string();
+  result.events_csv = (dir / "events.csv").string();
+  result.metrics_json = (dir / "metrics.json").string();
+  log.writeCsv(result.log_csv);
+  {
+    std::ofstream events(result.events_csv);
+    events << "time,event\n";
+    for (const EventRecord& e : director.events()) {
+      std::string text = e.text;
+      for (char& c : text)
+        if (c == '"') c = '\'';
+      events << e.time << ",\"" << text << "\"\n";
+    }
+    events << m.sim_time << ",\"end\"\n";
+  }
+  std::ofstream(result.metrics_json) << metricsJson(m);
+  result.events = director.events();
+
+  if (options.plots) {
+    PlotRequest plot;
+    plot.directory = result.out_dir;
+    plot.title = scenario.name + " (" + m.solver + ")";
+    plot.log = &log;
+    plot.task_errors = err_cols;
+    for (const AlphaColumn& a : alpha_cols)
+      if (a.i != a.j) plot.alphas.push_back(a.col);
+    plot.velocities = mc.v;
+    plot.torques = mc.tau;
+    plot.velocity_limit = velocity_bound;
+    plot.torque_limit = mc.torque_limit;
+    plot.ee_x = ee_x;
+    plot.ee_z = ee_z;
+    plot.ee_frame = tracked;
+    plot.distance = mc.distance;
+    plot.min_distance = obstacle.min_distance;
+    plot.contact_force = mc.contact_force;
+    plot.force_reference = mc.force_reference;
+    plot.jerk_integral = mc.jerk_integral;
+    const PlotResult plots = drawPlots(plot);
+    result.plots = plots.files;
+    result.plot_warning = plots.warning;
+  }
+  return result;
+}
+
+}  // namespace hierarch::sandbox

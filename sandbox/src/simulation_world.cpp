@@ -1,0 +1,174 @@
+#include "hierarch/sandbox/simulation_world.hpp"
+
+#include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
+#include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
+
+#include <stdexcept>
+
+namespace hierarch::sandbox {
+namespace {
+
+btVector3 toBullet(const Vector3& x) { return btVector3(x.x(), x.y(), x.z()); }
+
+BulletMultiBody buildRobot(const Model& model, const std::string& urdf_path) {
+  if (sizeof(btScalar) != 8)
+    throw std::runtime_error("the Bullet sandbox needs Bullet in double precision (sizeof(btScalar) = " +
+                             std::to_string(sizeof(btScalar)) + "); build against bullet-float64");
+  return buildBulletMultiBody(urdf_path, model.base == BaseType::Fixed);
+}
+
+}  // namespace
+
+SimulationWorld::SimulationWorld(const Model& model, const std::string& urdf_path, const SimulationOptions& options)
+    : model_(model),
+      options_(options),
+      collision_config_(std::make_unique<btDefaultCollisionConfiguration>()),
+      dispatcher_(std::make_unique<btCollisionDispatcher>(collision_config_.get())),
+      broadphase_(std::make_unique<btDbvtBroadphase>()),
+      solver_(std::make_unique<btMultiBodyConstraintSolver>()),
+      world_(std::make_unique<btMultiBodyDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
+                                                        collision_config_.get())),
+      robot_(buildRobot(model, urdf_path)),
+      mapping_(model, robot_, urdf_path),
+      tau_(VectorX::Zero(model.numActuated())) {
+  if (!(options.period > 0.0)) throw std::invalid_argument("SimulationWorld: the period must be positive");
+  world_->setGravity(options.gravity ? toBullet(model.gravity) : btVector3(0, 0, 0));
+  btMultiBody& mb = *robot_.multibody;
+  mb.setLinearDamping(0.0);
+  mb.setAngularDamping(0.0);
+  mb.setMaxCoordinateVelocity(1e30);
+  mb.setUseGyroTerm(true);
+  mb.setCanSleep(false);
+  for (int l = 0; l < mb.getNumLinks(); ++l) {
+    mb.getLink(l).m_jointDamping = 0.0;
+    mb.getLink(l).m_jointFriction = 0.0;
+  }
+  world_->addMultiBody(&mb);
+  colliders_ = attachLinkColliders(robot_, urdf_path, *world_, options.robot_friction);
+  world_->forwardKinematics();
+}
+
+SimulationWorld::~SimulationWorld() {
+  for (Object& o : objects_)
+    if (o.body) world_->removeCollisionObject(o.body.get());
+  objects_.clear();  // spring tables remove themselves
+  for (auto& c : colliders_.colliders) world_->removeCollisionObject(c.get());
+  world_->removeMultiBody(robot_.multibody.get());
+}
+
+int SimulationWorld::objectIndex(const std::string& name) const {
+  for (int i = 0; i < numObjects(); ++i)
+    if (objects_[i].spec.name == name) return i;
+  return -1;
+}
+
+int SimulationWorld::addObject(const SceneObjectSpec& spec) {
+  if (objectIndex(spec.name) >= 0) throw std::invalid_argument("scene object '" + spec.name + "' declared twice");
+  Object o;
+  o.spec = spec;
+  switch (spec.type) {
+    case SceneObjectSpec::Type::Plane: {
+      o.spec.normal = spec.normal.normalized();
+      o.shape = std::make_unique<btStaticPlaneShape>(toBullet(o.spec.normal), spec.offset);
+      break;
+    }
+    case SceneObjectSpec::Type::Box: {
+      o.shape = std::make_unique<btBoxShape>(toBullet(spec.size / 2));
+      break;
+    }
+    case SceneObjectSpec::Type::SpringTable:
+      o.table = std::make_unique<SpringTable>(spec.table, spec.friction, *world_);
+      o.collider = o.table->collider();
+      break;
+  }
+  if (o.shape) {
+    o.body = std::make_unique<btCollisionObject>();
+    o.body->setCollisionShape(o.shape.get());
+    o.body->setFriction(spec.friction);
+    if (spec.type == SceneObjectSpec::Type::Box) {
+      const Eigen::Quaterniond quat(spec.pose.rotation);
+      o.body->setWorldTransform(
+          btTransform(btQuaternion(quat.x(), quat.y(), quat.z(), quat.w()), toBullet(spec.pose.translation)));
+    }
+    o.body->setCollisionFlags(o.body->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+    if (spec.collision)
+      world_->addCollisionObject(o.body.get(), btBroadphaseProxy::StaticFilter,
+                                 btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+    else
+      o.body.reset();  // geometry only
+    o.collider = o.body.get();
+  }
+  objects_.push_back(std::move(o));
+  world_->forwardKinematics();
+  return numObjects() - 1;
+}
+
+void SimulationWorld::setRobotState(const RobotState& state) {
+  mapping_.writeState(*robot_.multibody, state.q, state.v);
+  world_->forwardKinematics();
+}
+
+void SimulationWorld::readRobotState(RobotState& state) const {
+  mapping_.readState(*robot_.multibody, state.q, state.v);
+}
+
+void SimulationWorld::setTorques(const VectorX& tau) { tau_ = tau; }
+
+void SimulationWorld::step() {
+  btMultiBody& mb = *robot_.multibody;
+  mb.clearForcesAndTorques();
+  mapping_.addActuatedTorques(mb, tau_);
+  for (Object& o : objects_)
+    if (o.table) o.table->applySpringForce();
+  // One internal step of exactly `period` (no interpolation, no substeps);
+  // the world adds gravity to every multibody and clears the forces after it.
+  world_->stepSimulation(options_.period, 0, options_.period);
+  world_->forwardKinematics();
+  time_ += options_.period;
+}
+
+double SimulationWorld::normalContactForce(int robot_link, int object) const {
+  const btCollisionObject* target = objects_[object].collider;
+  if (target == nullptr) return 0.0;
+  double total = 0.0;
+  const int n = dispatcher_->getNumManifolds();
+  for (int m = 0; m < n; ++m) {
+    const btPersistentManifold* manifold = dispatcher_->getManifoldByIndexInternal(m);
+    const btCollisionObject* a = manifold->getBody0();
+    const btCollisionObject* b = manifold->getBody1();
+    const btCollisionObject* other = a == target ? b : (b == target ? a : nullptr);
+    if (other == nullptr) continue;
+    const btMultiBodyLinkCollider* link = btMultiBodyLinkCollider::upcast(other);
+    if (link == nullptr || link->m_multiBody != robot_.multibody.get()) continue;
+    if (robot_link != kAllLinks && link->m_link != robot_link) continue;
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      const btManifoldPoint& pt = manifold->getContactPoint(p);
+      if (pt.getDistance() <= manifold->getContactProcessingThreshold())
+        total += pt.getAppliedImpulse() / options_.period;
+    }
+  }
+  return total;
+}
+
+int SimulationWorld::robotContactPoints() const {
+  int count = 0;
+  for (int m = 0; m < dispatcher_->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher_->getManifoldByIndexInternal(m);
+    const auto* a = btMultiBodyLinkCollider::upcast(manifold->getBody0());
+    const auto* b = btMultiBodyLinkCollider::upcast(manifold->getBody1());
+    const bool robot = (a && a->m_multiBody == robot_.multibody.get()) || (b && b->m_multiBody == robot_.multibody.get());
+    if (!robot) continue;
+    for (int p = 0; p < manifold->getNumContacts(); ++p)
+      if (manifold->getContactPoint(p).getDistance() <= manifold->getContactProcessingThreshold()) ++count;
+  }
+  return count;
+}
+
+double SimulationWorld::planeDistance(const Vector3& point, int object) const {
+  const SceneObjectSpec& s = objects_[object].spec;
+  return s.normal.dot(point) - s.offset;
+}
+
+}  // namespace hierarch::sandbox
