@@ -14,6 +14,18 @@
 // on the wrench block directly. Task weights are not used (the paper's
 // Q_i = I). The solution returned is x = [qdd | tau | w].
 //
+// Torque elimination. When every actuated torque tau_a is defined by an
+// equality row in which it is the only torque (the actuated rows of the
+// equation of motion: M_a qdd + h_a - tau - J_c,a^T w = 0), tau is affine in
+// (qdd, w), tau = t0 + T [qdd; w], and leaves the QP: z = [qdd'_1 ... qdd'_m | w],
+// its Hessian block diagonal per task, na fewer variables and equality rows.
+// Every other row (torque limits, ...) is rewritten with tau substituted. tau
+// is then not regularised (it is exact, a function of the accelerations):
+// this also removes the coupling of the tasks' variables through |tau|^2,
+// which would let a lower task move the free directions of a higher task's
+// qdd'_k and so the residuals of the levels in between (docs/solvers.md).
+// Without such rows (no equation of motion) tau stays a variable.
+//
 // YAML (solver node): type: ghc
 //   levels:         strict levels (the controller's), giving alpha in {0, 1}
 //   alpha:          optional full nt x nt matrix, task order = config task order
@@ -22,6 +34,7 @@
 //   regularization: w_r > 0, default 1e-6
 //   epsilon:        Gram-Schmidt tolerance, default 1e-9
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "generalized_projector.hpp"
@@ -92,12 +105,15 @@ class GhcSolver final : public HierarchySolver {
     motion_.assign(nt_, -1);
     std::vector<int> dims(nt_, 0);
     nm_ = 0;
+    max_wrench_rows_ = 0;
     int rows = 0;
     for (int k = 0; k < nt_; ++k) {
       if (!tasks[k]->isWrenchTask()) {
         motion_[k] = nm_++;
         dims[k] = tasks[k]->dimension();
         rows += dims[k];
+      } else {
+        max_wrench_rows_ = std::max(max_wrench_rows_, tasks[k]->dimension());
       }
     }
     projectors_.configure(nv_, dims);
@@ -110,14 +126,28 @@ class GhcSolver final : public HierarchySolver {
 
     n_eq_ = n_in_ = 0;
     for (const Constraint* c : constraints) n_eq_ += c->numEqualities(), n_in_ += c->numInequalities();
-    nz_ = nm_ * nv_ + na_ + nw_;
-    rest_ = nm_ * nv_;  // first index of [tau, w] in z
-    problem_.resize(nz_, n_eq_, n_in_);
-    result_.x = Eigen::VectorXd::Zero(nz_);
-    result_.message.reserve(256);
+    // Full problem: z = [qdd' | tau | w]; reduced (tau eliminated): z = [qdd' | w].
+    full_.resize(nm_ * nv_ + na_ + nw_, n_eq_, n_in_);
+    const int reduced_eq = std::max(n_eq_ - na_, 0);
+    reduced_.resize(nm_ * nv_ + nw_, reduced_eq, n_in_);
+    full_result_.x = Eigen::VectorXd::Zero(full_.numVariables());
+    full_result_.message.reserve(256);
+    reduced_result_.x = Eigen::VectorXd::Zero(reduced_.numVariables());
+    reduced_result_.message.reserve(256);
     C_eq_ = Eigen::MatrixXd::Zero(n_eq_, nx_);
     C_in_ = Eigen::MatrixXd::Zero(n_in_, nx_);
-    qp_->reserve(nz_, n_eq_, n_in_);
+    Cr_eq_ = Eigen::MatrixXd::Zero(reduced_eq, nv_ + nw_);
+    Cr_in_ = Eigen::MatrixXd::Zero(n_in_, nv_ + nw_);
+    T_ = Eigen::MatrixXd::Zero(na_, nv_ + nw_);
+    t0_ = Eigen::VectorXd::Zero(na_);
+    torque_row_.assign(na_, -1);
+    defines_torque_.assign(n_eq_, 0);
+    const int wr = std::max(max_wrench_rows_, 1);
+    W_x_ = Eigen::MatrixXd::Zero(wr, nx_);
+    W_r_ = Eigen::MatrixXd::Zero(wr, nv_ + nw_);
+    W_z_ = Eigen::MatrixXd::Zero(wr, full_.numVariables());
+    w_b_ = Eigen::VectorXd::Zero(wr);
+    qp_->reserve(full_.numVariables(), n_eq_, n_in_);
     configured_ = nt_ > 0;
   }
 
@@ -134,9 +164,25 @@ class GhcSolver final : public HierarchySolver {
       if (motion_[k] >= 0) J_.middleRows(projectors_.offset(k), tasks[k]->dimension()) = tasks[k]->matrix().leftCols(nv_);
     projectors_.compute(J_, epsilon_);
 
-    // --- Objective: block diagonal --------------------------------------------
-    Eigen::MatrixXd& H = problem_.H;
-    Eigen::VectorXd& g = problem_.g;
+    // --- Constraint rows over x ------------------------------------------------
+    int eq = 0, in = 0;
+    for (const Constraint* c : constraints) {
+      const int ne = c->numEqualities(), ni = c->numInequalities();
+      C_eq_.middleRows(eq, ne) = c->equalityMatrix();
+      full_.b_eq.segment(eq, ne) = c->equalityVector();
+      C_in_.middleRows(in, ni) = c->inequalityMatrix();
+      full_.l.segment(in, ni) = c->lowerBound();
+      full_.u.segment(in, ni) = c->upperBound();
+      eq += ne;
+      in += ni;
+    }
+    const bool eliminate = findTorqueRows();
+    QpProblem& problem = eliminate ? reduced_ : full_;
+    const int rest = eliminate ? nw_ : na_ + nw_;  // columns after the qdd' blocks
+
+    // --- Objective: block diagonal over the qdd' blocks --------------------------
+    Eigen::MatrixXd& H = problem.H;
+    Eigen::VectorXd& g = problem.g;
     H.setZero();
     g.setZero();
     H.diagonal().setConstant(2.0 * regularization_);
@@ -148,43 +194,55 @@ class GhcSolver final : public HierarchySolver {
         H.block(o, o, nv_, nv_).noalias() += 2.0 * Aq.transpose() * Aq;
         g.segment(o, nv_).noalias() -= 2.0 * Aq.transpose() * t.vector();
       } else {
-        const auto Ar = t.matrix().rightCols(na_ + nw_);
-        H.bottomRightCorner(na_ + nw_, na_ + nw_).noalias() += 2.0 * Ar.transpose() * Ar;
-        g.tail(na_ + nw_).noalias() -= 2.0 * Ar.transpose() * t.vector();
+        addWrenchTask(t, eliminate, problem);
       }
     }
 
     // --- Constraints, rewritten on qdd = sum P_k qdd'_k --------------------------
-    int eq = 0, in = 0;
-    for (const Constraint* c : constraints) {
-      const int ne = c->numEqualities(), ni = c->numInequalities();
-      C_eq_.middleRows(eq, ne) = c->equalityMatrix();
-      problem_.b_eq.segment(eq, ne) = c->equalityVector();
-      C_in_.middleRows(in, ni) = c->inequalityMatrix();
-      problem_.l.segment(in, ni) = c->lowerBound();
-      problem_.u.segment(in, ni) = c->upperBound();
-      eq += ne;
-      in += ni;
+    if (eliminate) {
+      substituteTorques();
+      rewrite(Cr_eq_, rest, reduced_.A_eq);
+      rewrite(Cr_in_, rest, reduced_.A);
+    } else {
+      rewrite(C_eq_, rest, full_.A_eq);
+      rewrite(C_in_, rest, full_.A);
     }
-    rewrite(C_eq_, problem_.A_eq);
-    rewrite(C_in_, problem_.A);
 
-    const QpStatus status = qp_->solve(problem_, result_);
+    QpResult& result = eliminate ? reduced_result_ : full_result_;
+    const QpStatus status = qp_->solve(problem, result);
     out.status = toSolveStatus(status);
-    out.iterations = result_.iterations;
+    out.iterations = result.iterations;
     out.message = status == QpStatus::Optimal ? "" : toString(status);
     // x = [sum P_k qdd'_k | tau | w]
     auto qdd = out.x.head(nv_);
     qdd.setZero();
     for (int k = 0; k < nt_; ++k) {
       if (motion_[k] < 0) continue;
-      const auto u = result_.x.segment(motion_[k] * nv_, nv_);
+      const auto u = result.x.segment(motion_[k] * nv_, nv_);
       if (projectors_.isIdentity(k))
         qdd += u;
       else
         qdd.noalias() += projectors_.P(k) * u;
+      if (k < out.task_objectives.size()) {
+        const Task& t = *tasks[k];
+        double r2 = 0.0;
+        for (int i = 0; i < t.dimension(); ++i) {
+          const double ri = t.matrix().row(i).head(nv_).dot(u) - t.vector()[i];
+          r2 += ri * ri;
+        }
+        out.task_objectives[k] = std::sqrt(r2);
+      }
     }
-    out.x.tail(na_ + nw_) = result_.x.tail(na_ + nw_);
+    const int nu = nm_ * nv_;
+    if (eliminate) {
+      out.x.tail(nw_) = result.x.segment(nu, nw_);
+      auto tau = out.x.segment(nv_, na_);
+      tau = t0_;
+      tau.noalias() += T_.leftCols(nv_) * qdd;
+      tau.noalias() += T_.rightCols(nw_) * out.x.tail(nw_);
+    } else {
+      out.x.tail(na_ + nw_) = result.x.segment(nu, na_ + nw_);
+    }
   }
 
   bool setPriority(int i, int j, double alpha) override {
@@ -202,8 +260,80 @@ class GhcSolver final : public HierarchySolver {
   }
 
  private:
-  // rows [a_q | a_rest] over x  ->  [a_q P_1 | ... | a_q P_m | a_rest] over z
-  void rewrite(const Eigen::MatrixXd& C, Eigen::MatrixXd& A) const {
+  // Finds, for every actuated torque tau_a, an equality row in which tau_a is
+  // the only torque with a non-zero coefficient (the first such row), and
+  // fills tau = t0 + T [qdd; w] from them. False when some tau_a has none.
+  bool findTorqueRows() {
+    std::fill(torque_row_.begin(), torque_row_.end(), -1);
+    std::fill(defines_torque_.begin(), defines_torque_.end(), 0);
+    if (n_eq_ - na_ < 0) return false;
+    int found = 0;
+    for (int r = 0; r < n_eq_ && found < na_; ++r) {
+      int column = -1, count = 0;
+      for (int a = 0; a < na_; ++a)
+        if (C_eq_(r, nv_ + a) != 0.0) column = a, ++count;
+      if (count != 1 || torque_row_[column] >= 0) continue;
+      torque_row_[column] = r;
+      defines_torque_[r] = 1;
+      ++found;
+    }
+    if (found != na_) return false;
+    for (int a = 0; a < na_; ++a) {
+      const int r = torque_row_[a];
+      const double c = C_eq_(r, nv_ + a);
+      T_.row(a).head(nv_) = -C_eq_.row(r).head(nv_) / c;
+      T_.row(a).tail(nw_) = -C_eq_.row(r).tail(nw_) / c;
+      t0_[a] = full_.b_eq[r] / c;
+    }
+    return true;
+  }
+
+  // One row a_q qdd + a_tau tau + a_w w over x -> (a_q, a_w) + a_tau T over
+  // [qdd | w], and the constant a_tau t0 it moves to the right-hand side.
+  double substituteRow(const Eigen::MatrixXd& C, int row, Eigen::MatrixXd& out, int out_row) const {
+    out.row(out_row).head(nv_) = C.row(row).head(nv_);
+    out.row(out_row).tail(nw_) = C.row(row).tail(nw_);
+    const auto a_tau = C.row(row).segment(nv_, na_);
+    if (a_tau.isZero(0.0)) return 0.0;
+    out.row(out_row).noalias() += a_tau * T_;
+    return a_tau.dot(t0_);
+  }
+
+  void substituteTorques() {
+    int k = 0;
+    for (int r = 0; r < n_eq_; ++r) {
+      if (defines_torque_[r]) continue;
+      reduced_.b_eq[k] = full_.b_eq[r] - substituteRow(C_eq_, r, Cr_eq_, k);
+      ++k;
+    }
+    for (int r = 0; r < n_in_; ++r) {
+      const double shift = substituteRow(C_in_, r, Cr_in_, r);
+      reduced_.l[r] = full_.l[r] - shift;
+      reduced_.u[r] = full_.u[r] - shift;
+    }
+  }
+
+  // A wrench task's rows over x, rewritten onto z like the constraints, added
+  // to the objective (they act on w, and on qdd through tau if they involve tau).
+  void addWrenchTask(const Task& t, bool eliminate, QpProblem& problem) {
+    const int m = t.dimension();
+    const int nz = problem.numVariables();
+    W_x_.topRows(m) = t.matrix();
+    w_b_.head(m) = t.vector();
+    auto Wz = W_z_.topLeftCorner(m, nz);
+    if (eliminate) {
+      for (int i = 0; i < m; ++i) w_b_[i] -= substituteRow(W_x_, i, W_r_, i);
+      rewrite(W_r_.topRows(m), nw_, Wz);
+    } else {
+      rewrite(W_x_.topRows(m), na_ + nw_, Wz);
+    }
+    problem.H.noalias() += 2.0 * Wz.transpose() * Wz;
+    problem.g.noalias() -= 2.0 * Wz.transpose() * w_b_.head(m);
+  }
+
+  // rows [a_q | a_rest] over [qdd | rest]  ->  [a_q P_1 | ... | a_q P_m | a_rest] over z
+  template <typename In, typename Out>
+  void rewrite(const In& C, int rest, Out&& A) const {
     if (C.rows() == 0) return;
     const auto Cq = C.leftCols(nv_);
     for (int k = 0; k < nt_; ++k) {
@@ -214,23 +344,30 @@ class GhcSolver final : public HierarchySolver {
       else
         block.noalias() = Cq * projectors_.P(k);
     }
-    A.rightCols(na_ + nw_) = C.rightCols(na_ + nw_);
+    A.rightCols(rest) = C.rightCols(rest);
   }
 
   ConfigNode config_;
   int nv_, na_, nw_, nx_;
-  int nt_ = 0, nm_ = 0, nz_ = 0, rest_ = 0, n_eq_ = 0, n_in_ = 0;
+  int nt_ = 0, nm_ = 0, n_eq_ = 0, n_in_ = 0, max_wrench_rows_ = 0;
   double regularization_ = 1e-6, epsilon_ = 1e-9;
   Eigen::MatrixXd config_alpha_;
   bool first_configure_ = true, configured_ = false;
   std::vector<int> motion_;  // task -> motion index (its qdd' block), -1 for wrench tasks
   ghc::GeneralizedProjectors projectors_;
   ghc::AlphaSchedule schedule_;
-  Eigen::MatrixXd J_, C_eq_, C_in_;
+  Eigen::MatrixXd J_, C_eq_, C_in_;      // rows over x = [qdd | tau | w]
+  Eigen::MatrixXd Cr_eq_, Cr_in_;        // the same with tau substituted, over [qdd | w]
+  Eigen::MatrixXd T_;                    // tau = t0 + T [qdd; w]
+  Eigen::VectorXd t0_;
+  std::vector<int> torque_row_;          // actuated joint -> equality row defining it
+  std::vector<char> defines_torque_;     // equality row -> defines a torque
+  Eigen::MatrixXd W_x_, W_r_, W_z_;      // one wrench task's rows over x, [qdd | w], z
+  Eigen::VectorXd w_b_;
   std::function<std::unique_ptr<QpBackend>()> make_qp_;
   std::unique_ptr<QpBackend> qp_;
-  QpProblem problem_;
-  QpResult result_;
+  QpProblem full_, reduced_;
+  QpResult full_result_, reduced_result_;
 };
 
 }  // namespace

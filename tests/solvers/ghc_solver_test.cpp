@@ -157,6 +157,13 @@ std::vector<double> residuals(const Command& cmd) {
   return r;
 }
 
+/// Each task's residual on its own variable qdd'_k (TaskReport::objective_residual).
+std::vector<double> ownResiduals(const Command& cmd) {
+  std::vector<double> r;
+  for (const auto& t : cmd.tasks) r.push_back(t.objective_residual);
+  return r;
+}
+
 class GhcProperties : public ::testing::TestWithParam<Robot> {};
 
 std::vector<int> fullStack(const Robot& r) { return r.humanoid ? std::vector<int>{0, 1, 2, 3} : std::vector<int>{0, 1, 2}; }
@@ -174,32 +181,57 @@ TEST_P(GhcProperties, LowerTasksNeverChangeHigherResiduals) {
     auto less = build(r, removed, "ghc", inequalities, wr);
     auto more = build(r, added, "ghc", inequalities, wr);
     int constrained = 0;
-    double worst = 0.0, top_worst = 0.0;
+    double worst = 0.0, top_worst = 0.0, own_worst = 0.0;
     for (int s = 0; s < kProblems; ++s) {
       const RandomProblem p = randomProblem(*full, r, 1000 + s);
       RandomProblem changed = p;
       changed.targets["posture"] = randomProblem(*full, r, 5000 + s).targets["posture"];
-      const auto a = residuals(solveProblem(*full, p));
-      ASSERT_EQ(full->update(p.state, 0.0).status, SolveStatus::Optimal);
-      const auto b = residuals(solveProblem(*less, p));
-      const auto c = residuals(solveProblem(*more, p));
-      const auto d = residuals(solveProblem(*full, changed));
+      const Command& ca = solveProblem(*full, p);
+      ASSERT_EQ(ca.status, SolveStatus::Optimal) << ca.message;
+      const auto a = residuals(ca), a_own = ownResiduals(ca);
+      const Command& cb = solveProblem(*less, p);
+      const auto b = residuals(cb), b_own = ownResiduals(cb);
+      const Command& cc = solveProblem(*more, p);
+      const auto c = residuals(cc), c_own = ownResiduals(cc);
+      const Command& cd = solveProblem(*full, changed);
+      const auto d = residuals(cd), d_own = ownResiduals(cd);
       if (a[0] > 1e-6) ++constrained;
-      // The top level is protected exactly. Lower levels k >= 1 are not: their
-      // residual J_k qdd includes J_k qdd'_j of the higher tasks j, whose
-      // components outside their own rows are set by the regularisation of
-      // [tau, w], which the lowest task changes (measured and printed only).
+      // Every higher task's own objective |J_k qdd'_k + Jdot_k v - xdd*_k|
+      // (what the QP minimises, Appendix A of the GHC paper) is protected, at
+      // every level, with or without active inequalities.
+      for (std::size_t k = 0; k + 1 < stack.size(); ++k) {
+        const double tol = 1e-9 * std::max(1.0, a_own[k]);
+        EXPECT_NEAR(a_own[k], b_own[k], tol) << "seed " << s << " level " << k << " (lowest removed)";
+        EXPECT_NEAR(a_own[k], c_own[k], tol) << "seed " << s << " level " << k << " (a lower task added)";
+        EXPECT_NEAR(a_own[k], d_own[k], tol) << "seed " << s << " level " << k << " (lowest changed)";
+        own_worst = std::max({own_worst, std::abs(a_own[k] - b_own[k]), std::abs(a_own[k] - c_own[k]),
+                              std::abs(a_own[k] - d_own[k])});
+      }
+      // The top level's task residual J_1 qdd (P_1 = I) is protected exactly.
       EXPECT_NEAR(a[0], b[0], 1e-9) << "seed " << s << " (lowest removed)";
       EXPECT_NEAR(a[0], c[0], 1e-9) << "seed " << s << " (a lower task added)";
       EXPECT_NEAR(a[0], d[0], 1e-9) << "seed " << s << " (lowest changed)";
       top_worst = std::max({top_worst, std::abs(a[0] - b[0]), std::abs(a[0] - c[0]), std::abs(a[0] - d[0])});
-      for (std::size_t k = 1; k + 1 < stack.size(); ++k)
+      // The task residual J_k qdd of a middle level k also holds J_k P_j qdd'_j
+      // of the higher tasks j, whose free directions (unseen by J_j) are set by
+      // the regularisation and by the multipliers of the coupling constraints
+      // (floating-base rows of the equation of motion, contacts, active
+      // inequalities), which the lowest task changes. Without such coupling
+      // (fixed base, no inequalities: tau is eliminated, see ghc_solver.cpp)
+      // it is protected too; otherwise it is measured and printed.
+      for (std::size_t k = 1; k + 1 < stack.size(); ++k) {
+        if (!r.humanoid && !inequalities) {
+          EXPECT_NEAR(a[k], b[k], 1e-9) << "seed " << s << " level " << k;
+          EXPECT_NEAR(a[k], c[k], 1e-9) << "seed " << s << " level " << k;
+          EXPECT_NEAR(a[k], d[k], 1e-9) << "seed " << s << " level " << k;
+        }
         worst = std::max({worst, std::abs(a[k] - b[k]), std::abs(a[k] - c[k]), std::abs(a[k] - d[k])});
+      }
     }
     std::cout << "[ghc] " << r.model << (inequalities ? " with" : " without")
-              << " inequalities: worst top-residual change " << top_worst
-              << ", worst change of a middle level " << worst << ", top task constrained in "
-              << constrained << "/" << kProblems << "\n";
+              << " inequalities: worst change of a higher task's own objective " << own_worst
+              << ", of the top residual " << top_worst << ", of a middle level's task residual " << worst
+              << "; top task constrained in " << constrained << "/" << kProblems << "\n";
   }
 }
 
@@ -260,7 +292,9 @@ TEST_P(GhcProperties, DeletionByAlphaEqualsRemovingTheTask) {
 }
 
 // 8. The optimum equals an independent dense formulation (SVD null-space
-// projectors, the QP built densely) solved by the ipopt backend.
+// projectors, the QP over [qdd'_1 .. qdd'_m | tau | w] built densely, tau kept
+// as a variable and unregularised as in the solver, where it is eliminated)
+// solved by the ipopt backend.
 TEST_P(GhcProperties, OptimumEqualsADenseReferenceSolvedByIpopt) {
   const Robot r = GetParam();
   const std::vector<int> stack = fullStack(r);
@@ -271,8 +305,8 @@ TEST_P(GhcProperties, OptimumEqualsADenseReferenceSolvedByIpopt) {
   std::unique_ptr<QpBackend> ipopt =
       PluginRegistry::global().createQpBackend("ipopt", ConfigNode::loadString("{tolerance: 1.0e-10}", "qp.yaml"));
   const int nz = nt * nv + nr;
-  const int problems = r.humanoid ? 20 : kProblems;
-  for (int s = 0; s < problems; ++s) {
+  const int na = layout.numActuated();
+  for (int s = 0; s < kProblems; ++s) {
     const RandomProblem p = randomProblem(*c, r, 4000 + s);
     const Command& cmd = solveProblem(*c, p);
     ASSERT_EQ(cmd.status, SolveStatus::Optimal) << cmd.message;
@@ -294,9 +328,6 @@ TEST_P(GhcProperties, OptimumEqualsADenseReferenceSolvedByIpopt) {
     }
     QpProblem qp;
     int n_eq = 0, n_in = 0;
-    for (int k = 0; k < c->numConstraints(); ++k) {
-      (void)k;
-    }
     std::vector<const Constraint*> constraints;
     for (const std::string name : {"dynamics", "left_foot", "right_foot", "lf", "rf", "lc", "rc", "velocities", "torques"}) {
       try {
@@ -307,6 +338,7 @@ TEST_P(GhcProperties, OptimumEqualsADenseReferenceSolvedByIpopt) {
     for (const Constraint* k : constraints) n_eq += k->numEqualities(), n_in += k->numInequalities();
     qp.resize(nz, n_eq, n_in);
     qp.H.diagonal().setConstant(2.0 * wr);
+    qp.H.diagonal().segment(nt * nv, na).setZero();
     for (int k = 0; k < nt; ++k) {
       const MatrixX A = c->task(k).matrix().leftCols(nv);
       qp.H.block(k * nv, k * nv, nv, nv) += 2.0 * A.transpose() * A;

@@ -1,6 +1,8 @@
 #include "hierarch/problem/controller.hpp"
 
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <filesystem>
 
 #include "hierarch/config/closest_name.hpp"
@@ -59,6 +61,11 @@ std::unique_ptr<Controller> Controller::fromConfig(const ConfigNode& config, con
     model = buildModelFromUrdfFile(urdf.string(), model_options);
   } catch (const ModelError& e) {
     robot.failAt("urdf", e.what());
+  }
+  if (robot.has("gravity")) {
+    const VectorX g = robot.vector("gravity", 3);
+    if (!g.allFinite()) robot.failAt("gravity", "expected 3 finite numbers");
+    model.gravity = g;
   }
   robot.checkNoUnknownKeys();
   const double dt = config.get<double>("control_period", 0.001);
@@ -229,6 +236,7 @@ void Controller::configureSolver() {
   for (auto& c : constraints_) constraint_views_.push_back(c.get());
   if (solver_) solver_->configure(task_views_, priorities_, constraint_views_);
   output_.x = VectorX::Zero(layout_.size());
+  output_.task_objectives = VectorX::Constant(static_cast<int>(tasks_.size()), std::numeric_limits<double>::quiet_NaN());
   command_.tau = VectorX::Zero(layout_.numActuated());
   command_.qdd = VectorX::Zero(layout_.nv());
   command_.wrenches = VectorX::Zero(layout_.numWrenches());
@@ -273,6 +281,7 @@ const Command& Controller::update(const RobotState& state, double time) {
     output_.status = SolveStatus::NotConfigured;
     output_.iterations = 0;
     output_.message = "";
+    output_.task_objectives.setConstant(std::numeric_limits<double>::quiet_NaN());
     solver_->solve(ctx, task_views_, constraint_views_, output_);
     command_.iterations = output_.iterations;
     command_.status = output_.status;
@@ -293,7 +302,10 @@ const Command& Controller::update(const RobotState& state, double time) {
       auto r = residual_buffer_.head(t.dimension());
       r.noalias() = t.matrix() * output_.x;
       r -= t.vector();
-      command_.tasks[i].residual = command_.status == SolveStatus::Optimal ? r.norm() : 0.0;
+      const bool ok = command_.status == SolveStatus::Optimal;
+      command_.tasks[i].residual = ok ? r.norm() : 0.0;
+      const double own = i < output_.task_objectives.size() ? output_.task_objectives[i] : command_.tasks[i].residual;
+      command_.tasks[i].objective_residual = !ok ? 0.0 : std::isfinite(own) ? own : command_.tasks[i].residual;
       command_.tasks[i].error = t.error().norm();
     }
   }

@@ -128,6 +128,7 @@ void ActiveSetQp::reserve(int n, int n_eq, int n_in) {
   cap_eq_ = n_eq;
   cap_in_ = n_in;
   U_.setZero(n, n);
+  first_.assign(static_cast<std::size_t>(n), 0);
   J_.setZero(n, n);
   R_.setZero(n, n);
   d_.setZero(n);
@@ -391,6 +392,11 @@ int ActiveSetQp::mostViolated(bool warm_only) {
 }
 
 // H = U^T U, then J = U^-1 (= L^-T with L = U^T). False: H not positive definite.
+// Both exploit H's profile (skyline): with f_j the first non-zero row of column
+// j (upper triangle), U(i, j) = 0 for i < f_j, and the inverse of a block
+// diagonal H stays block diagonal, so a QP whose Hessian is made of
+// independent blocks (GHC: one per task) costs the sum of its blocks' cubes,
+// not the cube of their sum.
 bool ActiveSetQp::factorise() {
   const int n = n_;
   const Eigen::MatrixXd& H = p_->H;
@@ -398,8 +404,15 @@ bool ActiveSetQp::factorise() {
   for (int j = 0; j < n; ++j) max_diag = std::max(max_diag, std::abs(H(j, j)));
   const double min_pivot = kPivot * max_diag;
   for (int j = 0; j < n; ++j) {
-    for (int i = 0; i < j; ++i) U_(i, j) = (H(i, j) - U_.col(i).head(i).dot(U_.col(j).head(i))) / U_(i, i);
-    const double pivot = H(j, j) - U_.col(j).head(j).squaredNorm();
+    int f = 0;
+    while (f < j && H(f, j) == 0.0) ++f;
+    first_[j] = f;
+    U_.col(j).head(f).setZero();
+    for (int i = f; i < j; ++i) {
+      const int k0 = std::max(f, first_[i]);
+      U_(i, j) = (H(i, j) - U_.col(i).segment(k0, i - k0).dot(U_.col(j).segment(k0, i - k0))) / U_(i, i);
+    }
+    const double pivot = H(j, j) - U_.col(j).segment(f, j - f).squaredNorm();
     if (!(pivot > min_pivot) || max_diag == 0.0) return false;
     U_(j, j) = std::sqrt(pivot);
   }
@@ -408,8 +421,10 @@ bool ActiveSetQp::factorise() {
     col.setZero();
     col(j) = 1.0;
     for (int k = j; k >= 0; --k) {
+      if (col(k) == 0.0) continue;
       col(k) /= U_(k, k);
-      if (k > 0) col.head(k) -= col(k) * U_.col(k).head(k);
+      const int f = first_[k];
+      if (k > f) col.segment(f, k - f) -= col(k) * U_.col(k).segment(f, k - f);
     }
   }
   return true;

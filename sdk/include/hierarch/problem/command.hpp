@@ -12,6 +12,10 @@ struct TaskReport {
   int level = 0;
   double residual = 0.0;  ///< |A x - b| of the task's rows at the solution.
   double error = 0.0;     ///< |e|: reference minus current, task space.
+  /// The residual of the task's own term in the solver's objective: equal to
+  /// `residual` except for GHC, where it is |J_k qdd'_k + Jdot_k v - xdd*_k|
+  /// on the task's own acceleration variable qdd'_k (see docs/solvers.md).
+  double objective_residual = 0.0;
 };
 
 /// What the controller returns each period. Never holds a non-finite number.

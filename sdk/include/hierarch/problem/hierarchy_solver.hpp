@@ -37,6 +37,12 @@ struct SolverOutput {
   VectorX x;  ///< layout.size()
   SolveStatus status = SolveStatus::NotConfigured;
   int iterations = 0;  ///< QP iterations, summed over QPs.
+  /// Per task (controller order, sized by the controller, NaN on entry to
+  /// solve()): the residual of the task's own term in the solver's objective
+  /// when that is not |A x - b| at the solution. GHC fills it with
+  /// |A_q qdd'_k - b_k|, task k measured on its own variable qdd'_k (the
+  /// quantity its QP minimises, eq. 19a); NaN means "the task residual".
+  VectorX task_objectives;
   const char* message = "";
 };
 

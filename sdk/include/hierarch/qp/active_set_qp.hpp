@@ -81,6 +81,7 @@ class ActiveSetQp : public QpBackend {
   std::vector<int> active_;
   std::vector<char> active_is_eq_;
   std::vector<char> is_active_;  // Per constraint id.
+  std::vector<int> first_;       // Profile of H: first non-zero row of each column.
   std::vector<int> warm_;
   int warm_count_ = 0, warm_n_ = -1, warm_eq_ = -1, warm_in_ = -1;
 
