@@ -6,13 +6,13 @@
 # x = -0.4 (normal -x; the end effector starts at x = -0.66): the end effector
 # cannot reach its target and is held 0.02 m in front of the plane.
 #
-# Hierarchy sequence (phases of 4 s; each switch is a 1 s cosine transition of
+# Hierarchy sequence (phases of 8 s; each switch is a 1 s cosine transition of
 # the alphas that change, starting at the phase's beginning):
-#   0-4 s  2▷1▷3    4-8 s  1▷2▷3    8-12 s  1▷3▷2    12-16 s  3▷1▷2
+#   0-8 s  2▷1▷3    8-16 s  1▷2▷3    16-24 s  1▷3▷2    24-32 s  3▷1▷2
 # Run:  build/bin/hierarch sandbox run sandbox/scenarios/k1_priority_switching.yaml
 name: k1_priority_switching
 controller: k1_controller.yaml
-duration: 16
+duration: 32
 gravity: false
 ee_frame: lwr_ee
 scene:
@@ -25,9 +25,9 @@ obstacle: {frame: lwr_ee, object: obstacle}
 timeline:
   - at: 0
     hierarchy: {name: "2▷1▷3", levels: [[elbow], [end_effector], [posture]], duration: 0}
-  - at: 4
-    hierarchy: {name: "1▷2▷3", levels: [[end_effector], [elbow], [posture]], duration: 1}
   - at: 8
+    hierarchy: {name: "1▷2▷3", levels: [[end_effector], [elbow], [posture]], duration: 1}
+  - at: 16
     hierarchy: {name: "1▷3▷2", levels: [[end_effector], [posture], [elbow]], duration: 1}
-  - at: 12
+  - at: 24
     hierarchy: {name: "3▷1▷2", levels: [[posture], [end_effector], [elbow]], duration: 1}

@@ -22,7 +22,10 @@ tasks:
     type: cartesian
     frame: lwr_elbow
     mode: position
-    target: [0.0, 0.0, 0.65]
+    # On the elbow's reachable sphere: the elbow is 0.4 m from the shoulder
+    # (joint 2 at z = 0.31), |(-0.12, 0.05, 0.378286)| = 0.4000004.
+    # (The former (0, 0, 0.65) is 0.34 m from the shoulder: unreachable, 0.06 m error.)
+    target: [-0.12, 0.05, 0.688286]
     kp: 30
     kd: 20
   - name: posture

@@ -5,13 +5,13 @@
 # kd 20; GHC with regularization 0.01; |qdot| <= 1 rad/s; the end-effector
 # target (-0.2, 0, 0.3) lies behind the obstacle plane x = -0.4 (min distance 0.02 m).
 #
-# Hierarchy sequence (phases of 4 s; each switch is a 1 s cosine transition of
+# Hierarchy sequence (phases of 8 s; each switch is a 1 s cosine transition of
 # the alphas that change, starting at the phase's beginning):
-#   0-4 s  2▷1▷3    4-8 s  1▷2▷3    8-12 s  1▷3▷2    12-16 s  3▷1▷2
+#   0-8 s  2▷1▷3    8-16 s  1▷2▷3    16-24 s  1▷3▷2    24-32 s  3▷1▷2
 # Run:  build/bin/hierarch sandbox run sandbox/scenarios/k1g_priority_switching_gravity.yaml
 name: k1g_priority_switching_gravity
 controller: k1g_controller.yaml
-duration: 16
+duration: 32
 gravity: true
 ee_frame: lwr_ee
 scene:
@@ -24,9 +24,9 @@ obstacle: {frame: lwr_ee, object: obstacle}
 timeline:
   - at: 0
     hierarchy: {name: "2▷1▷3", levels: [[elbow], [end_effector], [posture]], duration: 0}
-  - at: 4
-    hierarchy: {name: "1▷2▷3", levels: [[end_effector], [elbow], [posture]], duration: 1}
   - at: 8
+    hierarchy: {name: "1▷2▷3", levels: [[end_effector], [elbow], [posture]], duration: 1}
+  - at: 16
     hierarchy: {name: "1▷3▷2", levels: [[end_effector], [posture], [elbow]], duration: 1}
-  - at: 12
+  - at: 24
     hierarchy: {name: "3▷1▷2", levels: [[posture], [end_effector], [elbow]], duration: 1}

@@ -1,6 +1,7 @@
 #include "hierarch/sandbox/scenario_director.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 
@@ -8,6 +9,8 @@
 
 namespace hierarch::sandbox {
 namespace {
+
+constexpr double kPi = 3.14159265358979323846;
 
 std::string fmt(double x) {
   char buf[32];
@@ -63,6 +66,7 @@ ScenarioDirector::ScenarioDirector(const Scenario& scenario, Controller& control
   }
   pending_.reserve(64);
   trajectories_.reserve(8);
+  weight_ramps_.reserve(16);
   for (const ScenarioEvent& e : scenario.timeline) schedule(e.at, &e, false, "timeline");
   const bool hierarchy_at_zero =
       std::any_of(scenario.timeline.begin(), scenario.timeline.end(),
@@ -197,6 +201,11 @@ void ScenarioDirector::beforeUpdate(double t) {
     pending_.erase(pending_.begin());
     apply(p, t);
   }
+  for (const WeightRamp& r : weight_ramps_) {
+    if (t < r.t0 - eps || controller_.taskIndex(r.task) < 0) continue;
+    const double s = r.t1 > r.t0 ? std::min(1.0, (t - r.t0) / (r.t1 - r.t0)) : 1.0;
+    controller_.setTaskWeight(r.task, r.from + (r.to - r.from) * (0.5 - 0.5 * std::cos(s * kPi)));
+  }
   for (Trajectory& tr : trajectories_) {
     if (tr.motion == nullptr) continue;
     tr.path.evaluate(t, p_, v_, a_);
@@ -295,8 +304,17 @@ void ScenarioDirector::apply(const Pending& p, double t) {
 
 void ScenarioDirector::applyHierarchy(const ScenarioEvent& e, double t) {
   ++hierarchy_events_;
-  for (const auto& [task, w] : e.weights)
-    if (controller_.taskIndex(task) >= 0) controller_.setTaskWeight(task, w);
+  // Weights: at once (duration 0) or by a cosine ramp over the event's duration.
+  for (const auto& [task, w] : e.weights) {
+    if (controller_.taskIndex(task) < 0) continue;
+    weight_ramps_.erase(std::remove_if(weight_ramps_.begin(), weight_ramps_.end(),
+                                       [&](const WeightRamp& r) { return r.task == task; }),
+                        weight_ramps_.end());
+    if (e.duration > 0.0)
+      weight_ramps_.push_back({task, controller_.task(task).weight(), w, t, t + e.duration});
+    else
+      controller_.setTaskWeight(task, w);
+  }
   if (ghc_) {
     const int n = mirror_.numTasks();
     std::vector<int> level(n, -1);

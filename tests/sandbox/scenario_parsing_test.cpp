@@ -48,8 +48,11 @@ TEST(ScenarioParsing, ShippedScenariosLoad) {
   for (const char* f : {"k1_priority_switching.yaml", "k1g_priority_switching_gravity.yaml"}) {
     const auto s = hierarch::sandbox::loadScenario(std::string(HIERARCH_SCENARIOS_DIR) + "/" + f);
     EXPECT_EQ(s.timeline.size(), 4u) << f;
-    EXPECT_DOUBLE_EQ(s.duration, 16.0);
+    EXPECT_DOUBLE_EQ(s.duration, 32.0);
   }
+  for (const char* f : {"k3_ghc_vs_hqp.yaml", "k3_lemniscate.yaml", "k4_ghc_vs_weighted.yaml",
+                        "k4_weighted_ratio_1e-1.yaml", "k4_weighted_ratio_1e-3.yaml"})
+    EXPECT_NO_THROW(hierarch::sandbox::loadScenario(std::string(HIERARCH_SCENARIOS_DIR) + "/" + f)) << f;
 }
 
 TEST(ScenarioParsing, UnknownTopLevelKeyNamesFileAndLine) {

@@ -61,6 +61,12 @@ class ScenarioDirector {
     MotionTask* motion = nullptr;
     LemniscateTrajectory path;
   };
+  /// A task weight moved from `from` to `to` over [t0, t1] (cosine profile,
+  /// as the GHC alphas), by a hierarchy event's `weights` with a duration.
+  struct WeightRamp {
+    std::string task;
+    double from = 1.0, to = 1.0, t0 = 0.0, t1 = 0.0;
+  };
   struct ResolvedTransition {
     int link = -2, object = -1;
   };
@@ -83,6 +89,7 @@ class ScenarioDirector {
   std::vector<std::vector<std::string>> ghc_levels_;
   std::vector<Pending> pending_;
   std::vector<Trajectory> trajectories_;
+  std::vector<WeightRamp> weight_ramps_;
   Vector3 p_, v_, a_;
   std::vector<PhaseRecord> phases_;
   std::vector<EventRecord> events_;
