@@ -51,6 +51,16 @@ inline const ContactVariable& findContact(const VariableLayout& layout, const Co
   return layout.contacts()[index];
 }
 
+/// `normal: +z | -z` (default +z) of unilateral / friction-cone: the sign of
+/// the local z axis along which the environment pushes on the robot.
+inline double readNormalSign(const ConfigNode& config) {
+  const std::string normal = config.get<std::string>("normal", "+z");
+  if (normal == "+z" || normal == "z") return 1.0;
+  if (normal == "-z") return -1.0;
+  config.failAt("normal", "expected '+z' or '-z', got '" + normal + "'");
+  return 1.0;
+}
+
 /// A per-actuated-joint limit (nv-sized, in v coordinates; the free flyer's
 /// entries stay at `urdf`'s). `key` is optional and may be a positive number
 /// (every joint), a list of numActuated positive numbers (the actuated

@@ -5,6 +5,12 @@
 // the local frame Jacobian. e is how far the frame drifted from where it was
 // at the first update: [R^T (p - p0); log3(R0^T R)] (Baumgarte stabilisation,
 // off by default: kp = kd = 0).
+//
+// Run-time switch (Constraint::setEnabled, YAML `enabled`, default true):
+// disabled, the same rows pin the contact's wrench to zero instead, w = 0
+// (the frame is free: before a contact is made). Same row count, so the
+// layout and the solver's sizes do not change; no allocation. Enabling again
+// takes the Baumgarte reference anew (where the frame is at the next update).
 #include <memory>
 #include <string>
 #include <vector>
@@ -35,7 +41,15 @@ class Contact final : public Constraint {
     kd_ = config.get<double>("kd", 0.0);
     if (!(kp_ >= 0.0) || !std::isfinite(kp_)) config.failAt("kp", "must be a non-negative number");
     if (!(kd_ >= 0.0) || !std::isfinite(kd_)) config.failAt("kd", "must be a non-negative number");
+    enabled_ = config.get<bool>("enabled", true);
   }
+
+  bool setEnabled(bool enabled) override {
+    if (enabled && !enabled_) has_reference_ = false;
+    enabled_ = enabled;
+    return true;
+  }
+  bool enabled() const override { return enabled_; }
 
   const char* type() const override { return "contact"; }
 
@@ -46,10 +60,18 @@ class Contact final : public Constraint {
   void setup(const VariableLayout& layout) override {
     resize(dimension_, 0, layout.size());
     jacobian_.setZero(6, layout.nv());
+    const int index = layout.findContact(contact_name_);
+    wrench_offset_ = index >= 0 ? layout.contacts()[index].offset : -1;
   }
 
   void update(const ControlContext& ctx) override {
     const int nv = ctx.layout.nv();
+    A_eq_.setZero();
+    if (!enabled_) {  // w = 0
+      for (int r = 0; r < dimension_; ++r) A_eq_(r, wrench_offset_ + r) = 1.0;
+      b_eq_.setZero();
+      return;
+    }
     frameJacobian(ctx.model, ctx.data, frame_, ReferenceFrame::Local, jacobian_);
     A_eq_.leftCols(nv) = jacobian_.topRows(dimension_);
     Vector6 rhs = -frameAccelerationDrift(ctx.model, ctx.data, frame_, ReferenceFrame::Local);
@@ -74,6 +96,8 @@ class Contact final : public Constraint {
   std::string contact_name_;
   double kp_ = 0.0, kd_ = 0.0;
   bool has_reference_ = false;
+  bool enabled_ = true;
+  int wrench_offset_ = -1;
   Transform reference_;
   Matrix6X jacobian_;
 };

@@ -6,6 +6,10 @@
 // phi_k = 2 pi k / N and the row
 //   cos(phi_k) f_x + sin(phi_k) f_y - mu cos(pi / N) f_z <= 0,   k = 0 .. N-1.
 // With `min_normal_force` one more row: f_z >= f_min.
+// `normal: +z | -z` (default +z): the local axis along which the environment
+// pushes on the robot (-z for a tool frame whose z points out of the robot,
+// e.g. lwr_ee pressing on a surface).
+// (f_z above is then -f_z.)
 #include <cmath>
 #include <memory>
 #include <string>
@@ -24,6 +28,7 @@ class FrictionCone final : public Constraint {
     if (!(mu_ >= 0.0) || !std::isfinite(mu_)) config_.failAt("mu", "must be a non-negative number");
     facets_ = config_.get<int>("facets", 4);
     if (facets_ < 3) config_.failAt("facets", "needs at least 3 facets, got " + std::to_string(facets_));
+    sign_ = readNormalSign(config_);
     has_min_ = config_.has("min_normal_force");
     if (has_min_) {
       min_normal_force_ = config_.get<double>("min_normal_force");
@@ -42,11 +47,11 @@ class FrictionCone final : public Constraint {
       const double phi = 2.0 * pi * k / facets_;
       A_in_(k, c.offset + 0) = std::cos(phi);
       A_in_(k, c.offset + 1) = std::sin(phi);
-      A_in_(k, c.offset + 2) = -inscribed;
+      A_in_(k, c.offset + 2) = -inscribed * sign_;
       upper_[k] = 0.0;
     }
     if (has_min_) {
-      A_in_(facets_, c.offset + 2) = 1.0;
+      A_in_(facets_, c.offset + 2) = sign_;
       lower_[facets_] = min_normal_force_;
     }
   }
@@ -60,6 +65,7 @@ class FrictionCone final : public Constraint {
   int facets_ = 4;
   bool has_min_ = false;
   double min_normal_force_ = 0.0;
+  double sign_ = 1.0;
 };
 
 }  // namespace

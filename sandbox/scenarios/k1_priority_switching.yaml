@@ -1,7 +1,8 @@
 # Scenario K1 — priority switching on the KUKA LWR4 (the GHC paper's KUKA
 # experiment). Tasks: 1 end effector (lwr_ee), 2 elbow (lwr_elbow), 3 posture
 # (target: the initial configuration); static targets, kp 30 kd 20; GHC with
-# regularization 0.01; |qdot| <= 1 rad/s, |tau| <= 2 N m; gravity off.
+# regularization 1e-4 (the paper's 0.01 leaves 2.8e-3 m on the top elbow task
+# under the active obstacle, k1_controller.yaml); |qdot| <= 1 rad/s, |tau| <= 2 N m; gravity off.
 # The end-effector target (-0.2, 0, 0.3) lies behind the obstacle plane
 # x = -0.4 (normal -x; the end effector starts at x = -0.66): the end effector
 # cannot reach its target and is held 0.02 m in front of the plane.

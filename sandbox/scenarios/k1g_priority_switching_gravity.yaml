@@ -2,7 +2,7 @@
 # LWR4's real torque limits (the URDF efforts 176/176/100/100/100/38/38 N m)
 # instead of |tau| <= 2 N m. Otherwise as K1: tasks 1 end effector (lwr_ee),
 # 2 elbow (lwr_elbow), 3 posture (target: the initial configuration); kp 30
-# kd 20; GHC with regularization 0.01; |qdot| <= 1 rad/s; the end-effector
+# kd 20; GHC with regularization 1e-4 (not the paper's 0.01: k1g_controller.yaml); |qdot| <= 1 rad/s; the end-effector
 # target (-0.2, 0, 0.3) lies behind the obstacle plane x = -0.4 (min distance 0.02 m).
 #
 # Hierarchy sequence (phases of 8 s; each switch is a 1 s cosine transition of

@@ -17,6 +17,7 @@ void computeRunMetrics(SimulationLog& log, const MetricsColumns& c, const std::v
   m.max_torque_violation = 0.0;
   double force_sq = 0.0;
   int force_n = 0;
+  double first_contact = std::numeric_limits<double>::infinity();
   for (int r = 0; r < rows; ++r) {
     for (const int col : c.v) m.max_abs_joint_velocity = std::max(m.max_abs_joint_velocity, std::abs(log.at(r, col)));
     for (std::size_t k = 0; k < c.tau.size(); ++k) {
@@ -24,7 +25,10 @@ void computeRunMetrics(SimulationLog& log, const MetricsColumns& c, const std::v
       if (excess > m.max_torque_violation) m.max_torque_violation = excess;
     }
     if (c.distance >= 0) m.min_obstacle_distance = std::min(m.min_obstacle_distance, log.at(r, c.distance));
-    if (c.contact_force >= 0 && log.at(r, c.contact_force) > 0.0) {
+    if (c.contact_force >= 0 && log.at(r, c.contact_force) > 0.0 && std::isinf(first_contact))
+      first_contact = log.at(r, c.time);
+    if (c.contact_force >= 0 && log.at(r, c.contact_force) > 0.0 &&
+        log.at(r, c.time) >= first_contact + c.force_settle - 1e-9) {
       const double e = log.at(r, c.contact_force) - c.force_reference;
       force_sq += e * e;
       ++force_n;

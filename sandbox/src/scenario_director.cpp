@@ -35,6 +35,8 @@ const char* kindName(ScenarioEvent::Kind k) {
     case ScenarioEvent::Kind::Hierarchy: return "hierarchy";
     case ScenarioEvent::Kind::Insert: return "insert";
     case ScenarioEvent::Kind::Delete: return "delete";
+    case ScenarioEvent::Kind::Enable: return "enable";
+    case ScenarioEvent::Kind::Disable: return "disable";
   }
   return "?";
 }
@@ -46,6 +48,7 @@ ScenarioDirector::ScenarioDirector(const Scenario& scenario, Controller& control
   ghc_ = std::strncmp(controller.solver().type(), "ghc", 3) == 0;
   for (int i = 0; i < controller.numTasks(); ++i) ghc_task_names_.push_back(controller.task(i).name());
   mirror_.reset(controller.numTasks(), controller.priorities());
+  ghc_deleted_.assign(static_cast<std::size_t>(controller.numTasks()), 0);
   ghc_levels_ = controllerLevels();
   for (const ScenarioEvent& e : scenario.timeline) validateEvent(e);
   for (const ScenarioState& s : scenario.states) {
@@ -67,6 +70,7 @@ ScenarioDirector::ScenarioDirector(const Scenario& scenario, Controller& control
   pending_.reserve(64);
   trajectories_.reserve(8);
   weight_ramps_.reserve(16);
+  target_ramps_.reserve(16);
   for (const ScenarioEvent& e : scenario.timeline) schedule(e.at, &e, false, "timeline");
   const bool hierarchy_at_zero =
       std::any_of(scenario.timeline.begin(), scenario.timeline.end(),
@@ -145,6 +149,19 @@ void ScenarioDirector::validateEvent(const ScenarioEvent& e) {
     case ScenarioEvent::Kind::Delete:
       if (std::find(config_names.begin(), config_names.end(), e.task) == config_names.end()) check_task("task", e.task);
       break;
+    case ScenarioEvent::Kind::Enable:
+    case ScenarioEvent::Kind::Disable: {
+      Constraint* c = nullptr;
+      try {
+        c = &controller_.constraint(e.constraint);
+      } catch (const ConfigError& err) {
+        body.failAt("constraint", err.what());
+      }
+      if (std::strcmp(c->type(), "contact") != 0)
+        body.failAt("constraint", "constraint '" + e.constraint + "' (type '" + c->type() +
+                                      "') cannot be enabled or disabled at run time; only 'contact' constraints can");
+      break;
+    }
   }
 }
 
@@ -206,6 +223,12 @@ void ScenarioDirector::beforeUpdate(double t) {
     const double s = r.t1 > r.t0 ? std::min(1.0, (t - r.t0) / (r.t1 - r.t0)) : 1.0;
     controller_.setTaskWeight(r.task, r.from + (r.to - r.from) * (0.5 - 0.5 * std::cos(s * kPi)));
   }
+  for (TargetRamp& r : target_ramps_) {
+    if (t < r.t0 - eps || controller_.taskIndex(r.task) < 0) continue;
+    const double s = std::min(1.0, (t - r.t0) / (r.t1 - r.t0));
+    r.value = r.from + (r.to - r.from) * (0.5 - 0.5 * std::cos(s * kPi));
+    controller_.task(r.task).setTarget(r.value);
+  }
   for (Trajectory& tr : trajectories_) {
     if (tr.motion == nullptr) continue;
     tr.path.evaluate(t, p_, v_, a_);
@@ -240,7 +263,13 @@ void ScenarioDirector::apply(const Pending& p, double t) {
   switch (e.kind) {
     case ScenarioEvent::Kind::SetTarget: {
       Task& task = controller_.task(e.task);
-      task.setTarget(e.value);
+      target_ramps_.erase(std::remove_if(target_ramps_.begin(), target_ramps_.end(),
+                                         [&](const TargetRamp& r) { return r.task == e.task; }),
+                          target_ramps_.end());
+      if (e.duration > 0.0)
+        target_ramps_.push_back({e.task, task.target(), e.value, VectorX(e.value.size()), t, t + e.duration});
+      else
+        task.setTarget(e.value);
       trajectories_.erase(std::remove_if(trajectories_.begin(), trajectories_.end(),
                                          [&](const Trajectory& tr) { return tr.task == e.task; }),
                           trajectories_.end());
@@ -249,7 +278,7 @@ void ScenarioDirector::apply(const Pending& p, double t) {
         m->setReferenceVelocity(zero);
         m->setReferenceAcceleration(zero);
       }
-      log(t, "set_target " + e.task + where);
+      log(t, "set_target " + e.task + (e.duration > 0.0 ? " over " + fmt(e.duration) + " s" : std::string()) + where);
       break;
     }
     case ScenarioEvent::Kind::Trajectory: {
@@ -274,6 +303,13 @@ void ScenarioDirector::apply(const Pending& p, double t) {
                  where);
       break;
     }
+    case ScenarioEvent::Kind::Enable:
+    case ScenarioEvent::Kind::Disable: {
+      const bool on = e.kind == ScenarioEvent::Kind::Enable;
+      controller_.setConstraintEnabled(e.constraint, on);  // checked in validateEvent
+      log(t, std::string(on ? "enable " : "disable ") + e.constraint + where);
+      break;
+    }
     case ScenarioEvent::Kind::Hierarchy:
       applyHierarchy(e, t);
       log(t, "hierarchy " + phases_.back().name + ": " + phases_.back().hierarchy + " over " + fmt(e.duration) +
@@ -284,15 +320,27 @@ void ScenarioDirector::apply(const Pending& p, double t) {
       const bool insert = e.kind == ScenarioEvent::Kind::Insert;
       const int i = controller_.taskIndex(e.task);
       if (ghc_ && i >= 0) {
+        // Deletion (GHC paper §IV.B.3): alpha_ii 0 -> 1 and alpha_ki -> 0 for
+        // every other task k (nobody is projected into the deleted task any
+        // more; alpha_ik = 1 - alpha_ki -> 1). alpha_ii = 1 alone would leave
+        // the lower tasks projected into the null space of a task that no
+        // longer acts. Insertion: alpha_ii 1 -> 0 and the alpha_ki / alpha_ik
+        // of the hierarchy in force (a hierarchy event due at the same time,
+        // applied after, moves them on from there).
         const double to = insert ? 0.0 : 1.0;
+        ghc_deleted_[i] = insert ? 0 : 1;
         if (e.duration > 0.0)
           controller_.solver().scheduleTransition(i, i, to, t, t + e.duration);
         else
           controller_.solver().setPriority(i, i, to);
         mirror_.schedule(i, i, to, t, t + e.duration);
+        const std::vector<int> level = levelOfTasks(ghc_levels_);
+        for (int k = 0; k < mirror_.numTasks(); ++k)
+          if (k != i) moveAlpha(k, i, ghcTargetAlpha(level, k, i), t, e.duration);
         if (insert) controller_.task(i).reset();
-        log(t, std::string(insert ? "insert " : "delete ") + e.task + " (alpha_ii -> " + fmt(to) + " over " +
-                   fmt(e.duration) + " s)" + where);
+        log(t, std::string(insert ? "insert " : "delete ") + e.task + " (alpha_ii -> " + fmt(to) + ", alpha_ki -> " +
+                   (insert ? std::string("the hierarchy's") : std::string("0")) + " over " + fmt(e.duration) + " s)" +
+                   where);
       } else {
         schedule(t + e.duration, &e, true, p.origin);
         log(t, std::string(insert ? "insert " : "delete ") + e.task + " at t = " + fmt(t + e.duration) + where);
@@ -317,22 +365,9 @@ void ScenarioDirector::applyHierarchy(const ScenarioEvent& e, double t) {
   }
   if (ghc_) {
     const int n = mirror_.numTasks();
-    std::vector<int> level(n, -1);
-    for (std::size_t l = 0; l < e.levels.size(); ++l)
-      for (const std::string& name : e.levels[l]) {
-        const auto it = std::find(ghc_task_names_.begin(), ghc_task_names_.end(), name);
-        if (it != ghc_task_names_.end()) level[it - ghc_task_names_.begin()] = static_cast<int>(l);
-      }
+    const std::vector<int> level = levelOfTasks(e.levels);
     for (int i = 0; i < n; ++i)
-      for (int j = i + 1; j < n; ++j) {
-        const double target = PriorityMirror::strictAlpha(level, i, j);
-        if (target == mirror_.target(i, j)) continue;
-        if (e.duration > 0.0)
-          controller_.solver().scheduleTransition(i, j, target, t, t + e.duration);
-        else
-          controller_.solver().setPriority(i, j, target);
-        mirror_.schedule(i, j, target, t, t + e.duration);
-      }
+      for (int j = i + 1; j < n; ++j) moveAlpha(i, j, ghcTargetAlpha(level, i, j), t, e.duration);
     ghc_levels_ = e.levels;
   } else {
     // Move every task, in the new order, to a fresh last level (or join the
@@ -352,6 +387,32 @@ void ScenarioDirector::applyHierarchy(const ScenarioEvent& e, double t) {
   if (!phases_.empty()) phases_.back().t_end = t;
   const std::string name = e.name.empty() ? "phase " + std::to_string(hierarchy_events_) : e.name;
   phases_.push_back({name, hierarchyString(e.levels), t, scenario_.duration});
+}
+
+std::vector<int> ScenarioDirector::levelOfTasks(const std::vector<std::vector<std::string>>& levels) const {
+  std::vector<int> level(ghc_task_names_.size(), -1);
+  for (std::size_t l = 0; l < levels.size(); ++l)
+    for (const std::string& name : levels[l]) {
+      const auto it = std::find(ghc_task_names_.begin(), ghc_task_names_.end(), name);
+      if (it != ghc_task_names_.end()) level[it - ghc_task_names_.begin()] = static_cast<int>(l);
+    }
+  return level;
+}
+
+double ScenarioDirector::ghcTargetAlpha(const std::vector<int>& level, int i, int j) const {
+  if (i == j) return ghc_deleted_[i] ? 1.0 : 0.0;
+  if (ghc_deleted_[j] && !ghc_deleted_[i]) return 0.0;
+  if (ghc_deleted_[i] && !ghc_deleted_[j]) return 1.0;
+  return PriorityMirror::strictAlpha(level, i, j);
+}
+
+void ScenarioDirector::moveAlpha(int i, int j, double target, double t, double duration) {
+  if (target == mirror_.target(i, j)) return;
+  if (duration > 0.0)
+    controller_.solver().scheduleTransition(i, j, target, t, t + duration);
+  else
+    controller_.solver().setPriority(i, j, target);
+  mirror_.schedule(i, j, target, t, t + duration);
 }
 
 void ScenarioDirector::finish(double t_end) {

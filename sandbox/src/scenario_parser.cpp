@@ -7,7 +7,7 @@
 namespace hierarch::sandbox {
 namespace {
 
-const char* const kEventKinds[] = {"set_target", "trajectory", "transition", "hierarchy", "insert", "delete"};
+const char* const kEventKinds[] = {"set_target", "trajectory", "transition", "hierarchy", "insert", "delete", "enable", "disable"};
 
 std::string fmt(double x) {
   char buf[32];
@@ -53,7 +53,7 @@ ScenarioEvent parseEvent(const ConfigNode& node, bool in_state) {
     if (node.has(k)) kinds.push_back(k);
   if (kinds.size() != 1) {
     node.checkNoUnknownKeys();
-    node.fail(kinds.empty() ? "no event: expected one of set_target, trajectory, transition, hierarchy, insert, delete"
+    node.fail(kinds.empty() ? "no event: expected one of set_target, trajectory, transition, hierarchy, insert, delete, enable, disable"
                             : "more than one event in one entry ('" + kinds[0] + "', '" + kinds[1] + "')");
   }
   const std::string kind = kinds[0];
@@ -63,6 +63,7 @@ ScenarioEvent parseEvent(const ConfigNode& node, bool in_state) {
     e.kind = ScenarioEvent::Kind::SetTarget;
     e.task = body.get<std::string>("task");
     e.value = body.vector("value", -1);
+    e.duration = positive(body, "duration", 0.0, true);
   } else if (kind == "trajectory") {
     e.kind = ScenarioEvent::Kind::Trajectory;
     e.task = body.get<std::string>("task");
@@ -97,6 +98,9 @@ ScenarioEvent parseEvent(const ConfigNode& node, bool in_state) {
         e.weights[task] = value;
       }
     }
+  } else if (kind == "enable" || kind == "disable") {
+    e.kind = kind == "enable" ? ScenarioEvent::Kind::Enable : ScenarioEvent::Kind::Disable;
+    e.constraint = body.get<std::string>("constraint");
   } else {  // insert / delete
     e.kind = kind == "insert" ? ScenarioEvent::Kind::Insert : ScenarioEvent::Kind::Delete;
     e.task = body.get<std::string>("task");
@@ -255,6 +259,7 @@ Scenario parseScenario(const ConfigNode& root) {
         tr.node.failAt("to", "unknown state '" + tr.to + "'");
   if (root.has("force_reference")) {
     s.force_reference_node = root.child("force_reference", "force_reference");
+    if (s.force_reference_node.isMap()) s.force_settle = positive(s.force_reference_node, "settle", 0.0, true);
     s.force_reference = parseContact(s.force_reference_node, "value");
     s.has_force_reference = true;
   }

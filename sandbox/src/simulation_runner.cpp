@@ -176,6 +176,7 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
   if (obstacle.present) mc.distance = log.addColumn("obstacle_distance");
   if (scenario.has_force_reference) mc.contact_force = log.addColumn("contact_force");
   mc.force_reference = scenario.force_reference.force_above;
+  mc.force_settle = scenario.force_settle;
   const int ee_x = tracked_link >= -1 ? log.addColumn("ee_x") : -1;
   const int ee_y = tracked_link >= -1 ? log.addColumn("ee_y") : -1;
   const int ee_z = tracked_link >= -1 ? log.addColumn("ee_z") : -1;

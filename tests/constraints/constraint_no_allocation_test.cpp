@@ -89,6 +89,71 @@ TEST(ConstraintNoAllocation, EveryConstraintUpdatesWithoutTouchingTheHeap) {
                           });
 }
 
+// Constraint::setEnabled: a contact switched off pins its wrench to zero
+// with the same rows (count and size), switched on again it writes the
+// rigid-contact rows; switching and updating do not allocate. Other
+// constraints refuse (false) and stay enabled.
+TEST(ConstraintSetEnabled, ContactPinsItsWrenchWithTheSameRowsAndNoAllocation) {
+  const Model model = buildModelFromUrdfFile(test::projectModel("kuka_lwr4"));
+  Data data(model);
+  const auto contact = make(model, "name: tip\ntype: contact\nframe: lwr_ee\ncontact_type: point\nkp: 10\nkd: 5\n");
+  const auto limits = make(model, "name: tl\ntype: torque-limits\n");
+  const auto cone = make(model, "name: fc\ntype: friction-cone\ncontact: tip\nmu: 0.5\nnormal: -z\n");
+  const VariableLayout layout(model, contact->declaredContacts());
+  contact->setup(layout);
+  limits->setup(layout);
+  cone->setup(layout);
+  const int offset = layout.contacts()[0].offset;
+  std::mt19937 rng(3);
+  RobotState state;
+  state.q = randomConfiguration(model, rng);
+  state.v = VectorX::Constant(model.nv, 0.4);
+  computeControlQuantities(model, data, state);
+  const ControlContext ctx{model, data, state, layout, 0.0, 0.001};
+
+  EXPECT_TRUE(contact->enabled());
+  contact->update(ctx);
+  const MatrixX rigid_A = contact->equalityMatrix();
+  const VectorX rigid_b = contact->equalityVector();
+  ASSERT_EQ(rigid_A.rows(), 3);
+  EXPECT_GT(rigid_A.leftCols(model.nv).norm(), 0.1);
+  EXPECT_EQ(rigid_A.middleCols(offset, 3).norm(), 0.0);
+
+  test::startCountingAllocations();
+  const bool switched = contact->setEnabled(false);
+  contact->update(ctx);
+  const long allocations_off = test::stopCountingAllocations();
+  EXPECT_TRUE(switched);
+  EXPECT_EQ(allocations_off, 0);
+  EXPECT_FALSE(contact->enabled());
+  ASSERT_EQ(contact->numEqualities(), 3);
+  ASSERT_EQ(contact->equalityMatrix().cols(), rigid_A.cols());
+  MatrixX pin = MatrixX::Zero(3, rigid_A.cols());
+  pin.middleCols(offset, 3).setIdentity();
+  EXPECT_EQ(contact->equalityMatrix(), pin);  // w = 0
+  EXPECT_EQ(contact->equalityVector(), VectorX::Zero(3));
+
+  test::startCountingAllocations();
+  contact->setEnabled(true);
+  contact->update(ctx);
+  EXPECT_EQ(test::stopCountingAllocations(), 0);
+  EXPECT_TRUE(contact->enabled());
+  EXPECT_LE((contact->equalityMatrix() - rigid_A).norm(), 1e-12);
+  EXPECT_LE((contact->equalityVector() - rigid_b).norm(), 1e-9);  // the reference is taken anew, same state
+
+  EXPECT_FALSE(limits->setEnabled(false));
+  EXPECT_TRUE(limits->enabled());
+  // normal: -z flips the normal component of the cone's rows.
+  EXPECT_GT(cone->inequalityMatrix()(0, offset + 2), 0.0);
+}
+
+// The "enabled: false" key starts a contact switched off.
+TEST(ConstraintSetEnabled, ContactStartsDisabledFromYaml) {
+  const Model model = buildModelFromUrdfFile(test::projectModel("kuka_lwr4"));
+  const auto contact = make(model, "name: tip\ntype: contact\nframe: lwr_ee\ncontact_type: point\nenabled: false\n");
+  EXPECT_FALSE(contact->enabled());
+}
+
 // The counter itself works: a vector that grows is seen.
 TEST(ConstraintNoAllocation, CounterSeesAnAllocation) {
   test::startCountingAllocations();

@@ -87,6 +87,39 @@ TEST(Controller, RunTimeWeightsLevelsAndTaskSetChanges) {
   EXPECT_THROW(controller->removeTask("nope"), ConfigError);
 }
 
+// setConstraintEnabled: a disabled contact gives a zero wrench, enabled again
+// a rigid contact (the frame's acceleration is the drift's opposite); unknown
+// names and constraints that cannot be switched throw ConfigError.
+TEST(Controller, ConstraintsSwitchedAtRunTime) {
+  auto controller = build(kukaConfig(
+      kReachTasks,
+      "  - {name: dynamics, type: equation-of-motion}\n"
+      "  - {name: tip, type: contact, frame: lwr_ee, contact_type: point, enabled: false}\n"));
+  const RobotState state = controller->initialState();
+  const Command& off = controller->update(state, 0.0);
+  ASSERT_EQ(off.status, SolveStatus::Optimal) << off.message;
+  EXPECT_LE(off.wrenches.norm(), 1e-9);  // w = 0 to the QP's precision
+  EXPECT_FALSE(controller->constraint("tip").enabled());
+  controller->setConstraintEnabled("tip", true);
+  const Command& on = controller->update(state, 0.0);
+  ASSERT_EQ(on.status, SolveStatus::Optimal) << on.message;
+  EXPECT_GT(on.wrenches.norm(), 1e-6);  // the ee task pushes against the contact
+  controller->setConstraintEnabled("tip", false);
+  EXPECT_LE(controller->update(state, 0.0).wrenches.norm(), 1e-9);
+  try {
+    controller->setConstraintEnabled("tipp", true);
+    ADD_FAILURE() << "no throw";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("did you mean 'tip'"), std::string::npos) << e.what();
+  }
+  try {
+    controller->setConstraintEnabled("dynamics", false);
+    ADD_FAILURE() << "no throw";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot be enabled or disabled"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Controller, InvalidStateGivesZeroTorqueAndStatus) {
   auto controller = build(kukaConfig(kReachTasks, kArmConstraints));
   RobotState state = controller->initialState();

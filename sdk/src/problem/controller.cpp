@@ -229,6 +229,13 @@ Constraint& Controller::constraint(const std::string& name) {
   throw ConfigError("no constraint '" + name + "'" + closestNameSuffix(name, names));
 }
 
+void Controller::setConstraintEnabled(const std::string& name, bool enabled) {
+  Constraint& c = constraint(name);
+  if (!c.setEnabled(enabled))
+    throw ConfigError("constraint '" + name + "' (type '" + c.type() +
+                      "') cannot be enabled or disabled at run time; only 'contact' constraints can");
+}
+
 void Controller::configureSolver() {
   task_views_.clear();
   for (auto& t : tasks_) task_views_.push_back(t.get());

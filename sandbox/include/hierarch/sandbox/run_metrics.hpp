@@ -38,6 +38,7 @@ struct MetricsColumns {
   int distance = -1;          ///< -1: no obstacle
   int contact_force = -1;     ///< -1: no force reference
   double force_reference = 0.0;
+  double force_settle = 0.0;  ///< s after the first contact before the force error counts
   int jerk = -1, jerk_integral = -1;  ///< columns this function fills
 };
 

@@ -15,12 +15,13 @@
 namespace hierarch::sandbox {
 
 struct ScenarioEvent {
-  enum class Kind { SetTarget, Trajectory, Transition, Hierarchy, Insert, Delete };
+  enum class Kind { SetTarget, Trajectory, Transition, Hierarchy, Insert, Delete, Enable, Disable };
   Kind kind = Kind::SetTarget;
   double at = 0.0;  ///< s; in a state's on_enter: after entering the state.
   ConfigNode node;  ///< The event's YAML, for errors found later.
   std::string task;
-  // set_target
+  std::string constraint;  ///< enable / disable
+  // set_target (with `duration` > 0: a cosine ramp from the current target)
   VectorX value;
   // trajectory (lemniscate)
   Vector3 center = Vector3::Zero(), amplitude = Vector3::Zero();
@@ -66,6 +67,7 @@ struct Scenario {
   std::vector<ScenarioState> states;    ///< The first one is the initial state.
   bool has_force_reference = false;
   ContactCondition force_reference;     ///< frame, object; force_above holds the reference value (N)
+  double force_settle = 0.0;            ///< `settle`: s after the first contact before the force error counts
   ConfigNode force_reference_node;
   bool has_obstacle = false;            ///< `obstacle: {frame, object}` (a plane of the scene)
   std::string obstacle_frame, obstacle_object;

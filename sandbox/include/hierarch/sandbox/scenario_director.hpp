@@ -67,6 +67,13 @@ class ScenarioDirector {
     std::string task;
     double from = 1.0, to = 1.0, t0 = 0.0, t1 = 0.0;
   };
+  /// A task target moved from `from` to `to` over [t0, t1] (cosine profile),
+  /// by a `set_target` with a duration.
+  struct TargetRamp {
+    std::string task;
+    VectorX from, to, value;
+    double t0 = 0.0, t1 = 0.0;
+  };
   struct ResolvedTransition {
     int link = -2, object = -1;
   };
@@ -78,6 +85,15 @@ class ScenarioDirector {
   void enterState(int state, double t);
   void resolveTrajectories();
   std::vector<std::vector<std::string>> controllerLevels() const;
+  /// GHC: the level of every task of the mirror in `levels` (-1: in none).
+  std::vector<int> levelOfTasks(const std::vector<std::vector<std::string>>& levels) const;
+  /// GHC: the alpha_ij the hierarchy `level` gives, with the deleted tasks
+  /// taken out: nobody is projected into a deleted task (alpha_kd = 0, so
+  /// alpha_dk = 1); between two deleted or two present tasks, the strict alpha.
+  double ghcTargetAlpha(const std::vector<int>& level, int i, int j) const;
+  /// GHC: moves alpha_ij to `target` now (duration 0) or over [t, t + duration]
+  /// (solver and mirror), unless it already settles there.
+  void moveAlpha(int i, int j, double target, double t, double duration);
   void log(double t, const std::string& text);
 
   const Scenario& scenario_;
@@ -87,9 +103,11 @@ class ScenarioDirector {
   PriorityMirror mirror_;
   std::vector<std::string> ghc_task_names_;  ///< Task order of the mirror.
   std::vector<std::vector<std::string>> ghc_levels_;
+  std::vector<char> ghc_deleted_;  ///< GHC: task deleted (alpha_ii -> 1) by a `delete` event.
   std::vector<Pending> pending_;
   std::vector<Trajectory> trajectories_;
   std::vector<WeightRamp> weight_ramps_;
+  std::vector<TargetRamp> target_ramps_;
   Vector3 p_, v_, a_;
   std::vector<PhaseRecord> phases_;
   std::vector<EventRecord> events_;

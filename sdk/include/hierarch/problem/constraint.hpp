@@ -37,6 +37,18 @@ class Constraint {
   /// Fills the rows for this control instant. Must not allocate.
   virtual void update(const ControlContext& ctx) = 0;
 
+  /// Run-time switch, for constraints that support it (`contact`): a
+  /// disabled constraint keeps its row counts (no reconfiguration, no
+  /// allocation) but writes other rows (a disabled contact pins its wrench
+  /// to zero). Returns false, and changes nothing, when the constraint
+  /// cannot be switched (the default).
+  virtual bool setEnabled(bool enabled) {
+    (void)enabled;
+    return false;
+  }
+  /// Whether the constraint is enabled (always true for one that cannot be switched).
+  virtual bool enabled() const { return true; }
+
   int numEqualities() const { return static_cast<int>(b_eq_.size()); }
   int numInequalities() const { return static_cast<int>(lower_.size()); }
   const MatrixX& equalityMatrix() const { return A_eq_; }

@@ -50,6 +50,11 @@ class Controller {
   void setTaskWeight(const std::string& name, double weight) { task(name).setWeight(weight); }
   HierarchySolver& solver() { return *solver_; }
   Constraint& constraint(const std::string& name);
+  /// Switches a constraint on or off at run time (Constraint::setEnabled;
+  /// allocation-free, takes effect at the next update). Throws ConfigError
+  /// for an unknown name (with a suggestion) and for a constraint whose type
+  /// cannot be switched (only `contact` can).
+  void setConstraintEnabled(const std::string& name, bool enabled);
   int numConstraints() const { return static_cast<int>(constraints_.size()); }
 
  private:
