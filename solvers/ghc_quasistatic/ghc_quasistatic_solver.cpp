@@ -32,42 +32,15 @@
 #include <cmath>
 #include <string>
 
+#include "../ghc/alpha_schedule.hpp"
 #include "../ghc/generalized_projector.hpp"
+#include "../ghc/priority_matrix.hpp"
 #include "hierarch/model.hpp"
 #include "hierarch/problem/hierarchy_solver.hpp"
 #include "hierarch/registry/plugin_api.hpp"
 
 namespace hierarch {
 namespace {
-
-Eigen::MatrixXd readAlpha(const ConfigNode& config) {
-  const YAML::Node node = config.child("alpha").yaml();
-  if (!node.IsSequence() || node.size() == 0) config.failAt("alpha", "expected a square matrix: a list of rows");
-  const int n = static_cast<int>(node.size());
-  Eigen::MatrixXd alpha(n, n);
-  for (int i = 0; i < n; ++i) {
-    const YAML::Node row = node[i];
-    if (!row.IsSequence() || static_cast<int>(row.size()) != n)
-      config.failAt("alpha", "row " + std::to_string(i) + " must have " + std::to_string(n) + " entries");
-    for (int j = 0; j < n; ++j) {
-      double a = -1.0;
-      try {
-        a = row[j].as<double>();
-      } catch (const YAML::Exception&) {
-        config.failAt("alpha", "entry (" + std::to_string(i) + ", " + std::to_string(j) + ") is not a number");
-      }
-      if (!(a >= 0.0 && a <= 1.0))
-        config.failAt("alpha", "entry (" + std::to_string(i) + ", " + std::to_string(j) + ") is outside [0, 1]");
-      alpha(i, j) = a;
-    }
-  }
-  for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j)
-      if (std::abs(alpha(i, j) + alpha(j, i) - 1.0) > 1e-9)
-        config.failAt("alpha", "alpha(" + std::to_string(j) + ", " + std::to_string(i) + ") must be 1 - alpha(" +
-                                   std::to_string(i) + ", " + std::to_string(j) + ")");
-  return alpha;
-}
 
 class GhcQuasiStaticSolver final : public HierarchySolver {
  public:
@@ -86,7 +59,7 @@ class GhcQuasiStaticSolver final : public HierarchySolver {
     epsilon_ = setup.config.get<double>("epsilon", 1e-9);
     if (!(epsilon_ > 0.0)) setup.config.failAt("epsilon", "must be positive");
     setup.config.has("levels");
-    if (setup.config.has("alpha")) config_alpha_ = readAlpha(setup.config);
+    if (setup.config.has("alpha")) config_alpha_ = ghc::readAlpha(setup.config);
     qp_ = make_qp_();
     // Unactuated velocity coordinates (the root's, for a floating base).
     for (int k = 0; k < nv_; ++k)
