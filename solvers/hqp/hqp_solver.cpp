@@ -20,8 +20,14 @@
 // Within a level, a task of weight w contributes w |A_i x - b_i|^2 (its rows
 // scaled by sqrt(w), as in the weighted solver); weight 0 removes the task.
 //
+// Each level's QP damps the directions the level does not see (relative
+// `regularization`), then proximal-point refinement solves remove the bias
+// that damping causes when inequalities couple them with the seen ones, so a
+// level's residual is its exact optimum (see solveLevel()).
+//
 // YAML (solver node): type: hqp, levels: [[...], ...] (from Priorities),
-//                     regularization: w_r (default 1e-8, > 0),
+//                     regularization: w_r (default 1e-9, > 0), relative to each level's scale,
+//                     refinement_steps: (default 3, >= 0) proximal-point re-solves per level at most,
 //                     rank_tolerance: (default 1e-7) relative rank threshold: directions a level
 //                     sees more weakly than this count as its null space.
 #include <algorithm>
@@ -50,6 +56,7 @@ struct LevelRows {
   QpProblem problem;
   QpResult result;
   std::unique_ptr<QpBackend> qp;
+  VectorX g0, z, damping;  // refinement: the level's own g, the previous z, the damping added to H's diagonal
 };
 
 class HqpSolver final : public HierarchySolver {
@@ -59,6 +66,8 @@ class HqpSolver final : public HierarchySolver {
     if (!(regularization_ > 0.0)) setup.config.failAt("regularization", "must be positive (it keeps every level's QP strictly convex)");
     rank_tolerance_ = setup.config.get<double>("rank_tolerance", 1e-7);
     if (!(rank_tolerance_ > 0.0)) setup.config.failAt("rank_tolerance", "must be positive");
+    refinement_steps_ = setup.config.get<int>("refinement_steps", 3);
+    if (refinement_steps_ < 0) setup.config.failAt("refinement_steps", "must be >= 0");
     setup.config.has("levels");  // read by the controller into Priorities
   }
 
@@ -144,6 +153,10 @@ class HqpSolver final : public HierarchySolver {
     for (std::size_t l = 0; l < levels_.size(); ++l) {
       LevelRows& level = levels_[l];
       const int m = gatherRows(level, tasks);
+      if (m < 0) {
+        fail(out, SolveStatus::NumericalError, "numerical-error: a task's matrix or target is not finite");
+        return;
+      }
       const int r = nx_ - c0;
       if (m == 0 || r == 0) continue;
       // Rotate the free directions so that the first `rank` of them span the
@@ -167,12 +180,18 @@ class HqpSolver final : public HierarchySolver {
       // Damping of the unseen directions, relative to the level's own scale:
       // small enough not to trade against the task when inequalities couple
       // seen and unseen directions, large enough for a strictly convex QP.
-      const double scale_h = std::max(1.0, p.H.diagonal().head(rank).maxCoeff());
-      p.H.diagonal().segment(rank, r - rank).setConstant(regularization_ * scale_h);
-      p.H.diagonal().tail(n - r).setOnes();  // padding variables: stay at 0
+      // A level that sees none of the free directions cannot move (z = 0).
+      if (rank == 0) continue;
+      // Everything relative to the level's own largest curvature (no floor: a
+      // level of tiny weight keeps the same conditioning as any other).
+      const double scale_h = p.H.diagonal().head(rank).maxCoeff();
+      level.damping.setZero();
+      level.damping.segment(rank, r - rank).setConstant(regularization_ * scale_h);
+      p.H.diagonal().segment(rank, r - rank) = level.damping.segment(rank, r - rank);
+      p.H.diagonal().tail(n - r).setConstant(scale_h);  // padding variables: stay at 0
       p.g.setZero();
       p.g.head(rank).noalias() = 2.0 * L.transpose() * res_.head(m);
-      if (!solveStep(level, r, out, worst)) return;
+      if (!solveLevel(level, r, rank, scale_h, out, worst)) return;
       // Lower levels move only in this level's null space: its residual stays.
       c0 += rank;
     }
@@ -198,10 +217,71 @@ class HqpSolver final : public HierarchySolver {
     return solveStep(least_norm_, r, out, worst);
   }
 
+  /// A task level's QP (H, g and level.damping set; seen directions first):
+  /// solved, then refined so that the damping cannot bias the level's residual.
+  ///  * The seen block 2 L^T L is positive definite in exact arithmetic, but a
+  ///    direction seen barely above the rank threshold (singular value ~1e-7 of
+  ///    the level's scale, near a kinematic singularity) has a curvature ~1e-14
+  ///    relative, below the backend's Cholesky pivot threshold: the backend then
+  ///    rejects H (InvalidInput). The seen block is then damped too, by
+  ///    kSeenDamping x the level's scale, and the QP solved again.
+  ///  * With damping D (unseen directions, and the seen ones in that case) the
+  ///    QP minimises f(z) + z^T D z / 2, which trades the level's objective f
+  ///    against |z| when inequalities couple seen and unseen directions.
+  ///    Proximal-point steps remove that bias: each solves the same QP with
+  ///    g = g0 - D z_prev, i.e. min f(z) + (z - z_prev)^T D (z - z_prev) / 2,
+  ///    whose fixed points are the exact minimisers of f over the feasible set;
+  ///    the error contracts by ~D / (D + curvature) per step (1e-9 with the
+  ///    default damping). Skipped when D z = 0 (nothing is biased).
+  bool solveLevel(LevelRows& level, int r, int rank, double scale_h, SolverOutput& out, SolveStatus& worst) {
+    QpProblem& p = level.problem;
+    level.g0 = p.g;
+    setInequalities(level, r);
+    QpStatus status = level.qp->solve(p, level.result);
+    int iterations = level.result.iterations;
+    if (status == QpStatus::InvalidInput && allFinite(p)) {
+      level.damping.head(rank).setConstant(kSeenDamping * scale_h);
+      p.H.diagonal().head(rank) += level.damping.head(rank);
+      status = level.qp->solve(p, level.result);
+      iterations += level.result.iterations;
+    }
+    if (status == QpStatus::Optimal) {
+      for (int step = 0; step < refinement_steps_; ++step) {
+        level.z = level.result.x;
+        const double pull = level.damping.head(r).cwiseProduct(level.z.head(r)).cwiseAbs().maxCoeff();
+        if (!(pull > 0.0)) break;
+        p.g = level.g0;
+        p.g.head(r) -= level.damping.head(r).cwiseProduct(level.z.head(r));
+        const QpStatus refined = level.qp->solve(p, level.result);
+        iterations += level.result.iterations;
+        if (refined != QpStatus::Optimal) {  // keep the last optimal z
+          level.result.x = level.z;
+          break;
+        }
+        const double change = (level.result.x.head(r) - level.z.head(r)).cwiseAbs().maxCoeff();
+        if (!(change > 1e-12 * (1.0 + level.z.head(r).cwiseAbs().maxCoeff()))) break;
+      }
+    }
+    level.result.iterations = iterations;
+    return finishStep(level, r, status, out, worst);
+  }
+
+  static bool allFinite(const QpProblem& p) {
+    return p.H.allFinite() && p.g.allFinite() && (p.A.size() == 0 || p.A.allFinite()) &&
+           !p.l.hasNaN() && !p.u.hasNaN();
+  }
+
   /// Completes a level's QP over z (H and g set) with the inequality rows on
   /// the free directions Z_.rightCols(r), solves it and moves x by Z z.
   /// Returns false (out failed) when the QP fails.
   bool solveStep(LevelRows& level, int r, SolverOutput& out, SolveStatus& worst) {
+    setInequalities(level, r);
+    const QpStatus status = level.qp->solve(level.problem, level.result);
+    return finishStep(level, r, status, out, worst);
+  }
+
+  /// The inequality rows of a level's QP on the free directions Z_.rightCols(r).
+  void setInequalities(LevelRows& level, int r) {
     QpProblem& p = level.problem;
     const int n = p.numVariables();
     auto Zr = Z_.rightCols(r);
@@ -221,7 +301,12 @@ class HqpSolver final : public HierarchySolver {
         if (p.u[i] < 0.0 && p.u[i] >= -tol) p.u[i] = 0.0;
       }
     }
-    const QpStatus status = level.qp->solve(p, level.result);
+  }
+
+  /// Reports the status of a level's QP and moves x by Z z (false: out failed).
+  bool finishStep(LevelRows& level, int r, QpStatus status, SolverOutput& out, SolveStatus& worst) {
+    const QpProblem& p = level.problem;
+    auto Zr = Z_.rightCols(r);
     // The bounds were clamped above so that z = 0 is feasible: an `infeasible`
     // from the backend is then a numerical failure of the backend, not a fact.
     const bool zero_feasible = n_in_ == 0 || ((p.l.array() <= 0.0).all() && (p.u.array() >= 0.0).all());
@@ -241,10 +326,14 @@ class HqpSolver final : public HierarchySolver {
     level.problem.resize(n, 0, n_in_);
     level.result.x = VectorX::Zero(n);
     level.result.message.reserve(256);
+    level.g0 = VectorX::Zero(n);
+    level.z = VectorX::Zero(n);
+    level.damping = VectorX::Zero(n);
     level.qp->reserve(n, 0, n_in_);
   }
 
-  // Stacks the level's rows, each task's scaled by sqrt(weight).
+  // Stacks the level's rows, each task's scaled by sqrt(weight); -1 when a
+  // row is not finite.
   int gatherRows(const LevelRows& level, const std::vector<Task*>& tasks) {
     int m = 0;
     for (const int t : level.tasks) {
@@ -255,6 +344,7 @@ class HqpSolver final : public HierarchySolver {
       const double s = std::sqrt(w);
       A_.middleRows(m, rows) = s * task.matrix();
       b_.segment(m, rows) = s * task.vector();
+      if (!A_.middleRows(m, rows).allFinite() || !b_.segment(m, rows).allFinite()) return -1;
       m += rows;
     }
     return m;
@@ -277,7 +367,11 @@ class HqpSolver final : public HierarchySolver {
   }
 
   int nx_;
+  // Damping of a level's seen directions when their curvature is too small for
+  // the backend's Cholesky (relative to the level's scale; see solveLevel()).
+  static constexpr double kSeenDamping = 1e-12;
   double regularization_ = 1e-9, rank_tolerance_ = 1e-7;
+  int refinement_steps_ = 3;
   LevelRows least_norm_;
   std::function<std::unique_ptr<QpBackend>()> make_qp_;
   int n_eq_ = 0, n_in_ = 0, cap_ = 0;

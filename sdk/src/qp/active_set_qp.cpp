@@ -28,6 +28,11 @@ constexpr double kDependence = 1e-10;
 // means H is not (numerically) positive definite.
 constexpr double kPivot = 1e-13;
 
+// A violated constraint that depends on the active ones is waived (taken as
+// satisfied) when its violation is below this multiple of the slack it
+// inherits from them (see waiveThreshold()).
+constexpr double kWaive = 1e3;
+
 // Assigns without growing the string when its capacity suffices (real-time paths).
 void setMessage(std::string& message, const char* text) { message.assign(text); }
 
@@ -197,6 +202,16 @@ double ActiveSetQp::violationThreshold(int id) const {
   return tol_ * std::max(1.0, normalNorm(id) + std::abs(rhs(id)));
 }
 
+// For a candidate n_p = N r depending on the active normals (r_ holds r): the
+// slack it inherits from the active constraints, each satisfied to its
+// violation threshold, amplified by kWaive for the roundoff of the steps taken
+// at an ill-conditioned vertex.
+double ActiveSetQp::waiveThreshold(int id) const {
+  double inherited = violationThreshold(id);
+  for (int j = 0; j < q_; ++j) inherited += std::abs(r_(j)) * violationThreshold(active_[j]);
+  return kWaive * inherited;
+}
+
 // d = J^T n_p.
 void ActiveSetQp::computeD(int id) {
   const int n = n_;
@@ -321,7 +336,17 @@ ActiveSetQp::AddOutcome ActiveSetQp::addConstraint(int id, bool equality) {
       z_.head(n).noalias() = J_.block(0, q, n, n - q) * d_.segment(q, n - q);
     }
 
-    if (t2 == kInf && t1 == kInf) return AddOutcome::Infeasible;
+    if (t2 == kInf && t1 == kInf) {
+      // n_p depends on the active normals (n_p = N r) and no active inequality
+      // can be dropped. At a degenerate vertex (several constraints active, H
+      // ill-conditioned) the slack of such a constraint is the combination
+      // sum r_j s_j of the active slacks plus roundoff of the steps: a
+      // violation within the amplified tolerances of the active constraints is
+      // not a proof of infeasibility. The constraint is then waived (implied by
+      // the active ones to their accuracy) and re-checked before returning.
+      if (!equality && -s <= waiveThreshold(id)) return AddOutcome::Waived;
+      return AddOutcome::Infeasible;
+    }
     ++iterations_;
     if (t2 == kInf) {  // Dual step only: n_p depends on the active normals.
       u_.head(q) -= t1 * r;
@@ -503,6 +528,7 @@ QpStatus ActiveSetQp::solve(const QpProblem& problem, QpResult& result) {
     switch (addConstraint(id, true)) {
       case AddOutcome::Added:
       case AddOutcome::Dependent:  // Consistent with the others: redundant.
+      case AddOutcome::Waived:     // (inequalities only)
         break;
       case AddOutcome::Infeasible: {
         char what[64], message[128];
@@ -517,15 +543,35 @@ QpStatus ActiveSetQp::solve(const QpProblem& problem, QpResult& result) {
 
   // Then the most violated inequality, repeatedly (the remembered ones first).
   bool warm_phase = warm;
+  const int num_ids = n_eq + 2 * n_in + 2 * (has_bounds_ ? n : 0);
+  int num_waived = 0, rechecks = 0;
   for (;;) {
     int id = warm_phase ? mostViolated(true) : -1;
     if (id < 0) {
       warm_phase = false;
       id = mostViolated(false);
     }
+    if (id < 0 && num_waived > 0) {
+      // Steps taken after a waiver may have moved a waived constraint: re-check
+      // them (by slack, as when they were waived; is_active_ 2 -> 0 lets
+      // mostViolated() pick them again when they are violated).
+      bool any = false;
+      for (int k = 0; k < num_ids; ++k) {
+        if (is_active_[k] != 2) continue;
+        is_active_[k] = 0;
+        if (-slack(k) > violationThreshold(k)) any = true;
+      }
+      num_waived = 0;
+      if (any && rechecks++ < 3) continue;
+      id = -1;
+    }
     if (id < 0) return finish(QpStatus::Optimal, nullptr);
     switch (addConstraint(id, false)) {
       case AddOutcome::Added:
+        break;
+      case AddOutcome::Waived:
+        is_active_[id] = 2;
+        ++num_waived;
         break;
       case AddOutcome::Dependent:
       case AddOutcome::Infeasible: {

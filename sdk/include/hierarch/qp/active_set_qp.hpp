@@ -54,7 +54,7 @@ class ActiveSetQp : public QpBackend {
   std::vector<int> activeSet() const;
 
  private:
-  enum class AddOutcome { Added, Dependent, Infeasible, IterationLimit };
+  enum class AddOutcome { Added, Dependent, Waived, Infeasible, IterationLimit };
 
   // Per-solve view of the problem.
   bool isEqualityLike(int id) const;
@@ -62,6 +62,7 @@ class ActiveSetQp : public QpBackend {
   double normalNorm(int id) const;
   double slack(int id) const;
   double violationThreshold(int id) const;
+  double waiveThreshold(int id) const;
   void computeD(int id);
   AddOutcome addConstraint(int id, bool equality);
   void appendToFactorisation(int id, bool equality);
@@ -80,7 +81,7 @@ class ActiveSetQp : public QpBackend {
   Eigen::VectorXd gc_, gs_;  // Givens cosines and sines of one update.
   std::vector<int> active_;
   std::vector<char> active_is_eq_;
-  std::vector<char> is_active_;  // Per constraint id.
+  std::vector<char> is_active_;  // Per constraint id: 1 active, 2 waived (see waiveThreshold()).
   std::vector<int> first_;       // Profile of H: first non-zero row of each column.
   std::vector<int> warm_;
   int warm_count_ = 0, warm_n_ = -1, warm_eq_ = -1, warm_in_ = -1;
