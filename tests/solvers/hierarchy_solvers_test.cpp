@@ -254,7 +254,13 @@ ProblemSpec limitedSpec(bool humanoid) {
 // One test per model (each well under the CI budget of ~20 s per test).
 class HqpProperties : public ::testing::TestWithParam<ModelCase> {};
 
-// Measured (seed 23): see the comment of LexicographicallyOptimalAgainstBruteForce.
+// Issue 4 (fixed; see below). Measured (seed 23): limits active in 48 of 50
+// (kuka_lwr4) and 50 of 50 (humanoid32) problems; every higher residual
+// unchanged to 1e-9 x max(1, residual) when a lower task is changed, added or
+// removed. Before: the backend's false `infeasible` aborted humanoid32 at
+// trial 4. With warm-started level QPs the humanoid posture residual differs
+// between a warm and a cold (reconfigured) cascade by up to 6.5e-9 relative,
+// hence the cold specs (limitedSpec).
 TEST_P(HqpProperties, StrictnessWithActiveInequalities) {
   const ModelCase& m = GetParam();
   int active = 0;
@@ -427,14 +433,26 @@ std::vector<double> cascadeResiduals(Controller& c, QpBackend& qp, const std::ve
   return out;
 }
 
-// MEASURED_COMMENT
-TEST_P(HqpProperties, LexicographicallyOptimalAgainstBruteForce) {
-  std::unique_ptr<QpBackend> ipopt =
-      PluginRegistry::global().createQpBackend("ipopt", ConfigNode::loadString("{tolerance: 1.0e-10}", "qp.yaml"));
+// Issue 4 (fixed). Both references are independent of the hqp solver's code:
+// an SVD nested null space for equality-only stacks, and an ipopt cascade in
+// the SVD null space of the fixed rows with active limits. Measured (Release,
+// 2 shared cores): worst relative residual gap, null-space reference 3.1e-13
+// (kuka_lwr4) and 1.8e-12 (humanoid32); ipopt cascade 9.1e-12 (kuka, limits
+// active in 49 of 50) and 6.2e-8 (humanoid, limits active in 50 of 50).
+// What was wrong on humanoid32: (a) the active-set backend reported a level QP
+// `infeasible` at a degenerate vertex (a violated constraint depending on the
+// active ones, within their amplified tolerances: now waived and re-checked);
+// (b) the unseen-direction damping biased the top residual by ~2e-6 through
+// coupled limits (now removed by proximal-point re-solves); (c) the 2.2e-4
+// level-2 gap is no longer seen (worst 6.2e-8; presumably the same bias, not
+// isolated); (d) 26 s for both models in one test,
+// now one test per model and part, the ipopt stages ~4x smaller (equalities
+// eliminated) and skipped when the least-squares step is feasible.
+TEST_P(HqpProperties, LexicographicallyOptimalWithoutInequalitiesAgainstNullSpaceReference) {
   const ModelCase& m = GetParam();
   {
     Random rnd(5);
-    double worst_ns = 0.0, worst_qp = 0.0, largest = 0.0;
+    double worst_ns = 0.0, largest = 0.0;
     for (int trial = 0; trial < kProblems; ++trial) {
       ProblemSpec spec;
       spec.humanoid = m.humanoid;
@@ -452,6 +470,17 @@ TEST_P(HqpProperties, LexicographicallyOptimalAgainstBruteForce) {
         EXPECT_NEAR(hqp[i], ref[i], 1e-6 * std::max(1.0, ref[i])) << "trial " << trial << " level " << i;
       }
     }
+    std::printf("[ %s ] worst relative residual gap against the null-space reference %.2e; largest residual %.3g\n",
+                m.name, worst_ns, largest);
+  }
+}
+
+TEST_P(HqpProperties, LexicographicallyOptimalWithActiveLimitsAgainstIpopt) {
+  std::unique_ptr<QpBackend> ipopt =
+      PluginRegistry::global().createQpBackend("ipopt", ConfigNode::loadString("{tolerance: 1.0e-10}", "qp.yaml"));
+  const ModelCase& m = GetParam();
+  {
+    double worst_qp = 0.0, largest = 0.0;
     Random rnd2(6);
     int with_active = 0;
     for (int trial = 0; trial < kProblems; ++trial) {
@@ -471,9 +500,9 @@ TEST_P(HqpProperties, LexicographicallyOptimalAgainstBruteForce) {
         EXPECT_NEAR(hqp[i], ref[i], 1e-6 * std::max(1.0, ref[i])) << "trial " << trial << " level " << i;
       }
     }
-    std::printf("[ %s ] worst relative residual gap: null-space reference %.2e, ipopt cascade %.2e (limits active in "
-                "%d of %d); largest residual %.3g\n",
-                m.name, worst_ns, worst_qp, with_active, kProblems, largest);
+    std::printf("[ %s ] worst relative residual gap against the ipopt cascade %.2e (limits active in %d of %d); "
+                "largest residual %.3g\n",
+                m.name, worst_qp, with_active, kProblems, largest);
     EXPECT_GE(with_active, kProblems * 8 / 10);
   }
 }
