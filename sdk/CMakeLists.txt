@@ -12,6 +12,10 @@ add_library(hierarch SHARED
   src/model/center_of_mass.cpp
   src/model/centroidal.cpp
   src/model/kinetic_energy.cpp
+  # estimation from F/T sensors, CoP / FRI
+  src/estimation/sensor_sub_trees.cpp
+  src/estimation/contact_wrench_estimator.cpp
+  src/estimation/center_of_pressure.cpp
   # configuration and registry
   src/config/closest_name.cpp
   src/config/config_node.cpp

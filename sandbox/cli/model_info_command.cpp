@@ -21,6 +21,7 @@ const char* jointTypeName(JointType t) {
     case JointType::Prismatic: return "prismatic";
     case JointType::FreeFlyer: return "free-flyer";
     case JointType::Root: return "root";
+    case JointType::Fixed: return "fixed";
   }
   return "?";
 }

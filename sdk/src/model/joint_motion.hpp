@@ -20,6 +20,7 @@ inline Transform jointTransform(const Body& body, ConstVectorRef q) {
       return Transform(quat.normalized().toRotationMatrix(), q.segment<3>(body.idx_q));
     }
     case JointType::Root:
+    case JointType::Fixed:
     default:
       return Transform::Identity();
   }
@@ -39,6 +40,7 @@ inline Vector6 jointMotion(const Body& body, ConstVectorRef x) {
       m = x.segment<6>(body.idx_v);
       break;
     case JointType::Root:
+    case JointType::Fixed:
       break;
   }
   return m;
@@ -58,6 +60,7 @@ inline Vector6 motionSubspaceColumn(const Body& body, int k) {
       m[k] = 1.0;
       break;
     case JointType::Root:
+    case JointType::Fixed:
       break;
   }
   return m;
@@ -73,6 +76,7 @@ inline double projectOnMotionSubspace(const Body& body, int k, const Vector6& fo
     case JointType::FreeFlyer:
       return force[k];
     case JointType::Root:
+    case JointType::Fixed:
     default:
       return 0.0;
   }

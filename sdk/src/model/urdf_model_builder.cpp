@@ -47,8 +47,23 @@ std::string formatVector(const Vector3& x) {
 
 class TreeBuilder {
  public:
-  TreeBuilder(const urdf::ModelInterface& urdf, std::string source, Model& model)
-      : urdf_(urdf), source_(std::move(source)), model_(model) {}
+  TreeBuilder(const urdf::ModelInterface& urdf, std::string source, Model& model,
+              std::vector<std::string> kept_fixed_joints)
+      : urdf_(urdf), source_(std::move(source)), model_(model),
+        kept_fixed_(std::move(kept_fixed_joints)) {}
+
+  /// Every kept fixed joint must exist and be fixed.
+  void checkKeptFixedJoints() const {
+    for (std::size_t k = 0; k < kept_fixed_.size(); ++k) {
+      const std::string& name = kept_fixed_[k];
+      for (std::size_t j = 0; j < k; ++j)
+        if (kept_fixed_[j] == name) fail("sensor joint '" + name + "' is listed twice");
+      const urdf::JointConstSharedPtr joint = urdf_.getJoint(name);
+      if (!joint) fail("sensor joint '" + name + "': no joint of that name");
+      if (joint->type != urdf::Joint::FIXED)
+        fail("sensor joint '" + name + "' is not a fixed joint");
+    }
+  }
 
   void addBody(const urdf::LinkConstSharedPtr& link, int parent, JointType type,
                const std::string& joint_name, const Transform& placement, const Vector3& axis,
@@ -62,8 +77,9 @@ class TreeBuilder {
     body.axis = axis;
     body.idx_q = model_.nq;
     body.idx_v = model_.nv;
-    body.nq = type == JointType::FreeFlyer ? 7 : (type == JointType::Root ? 0 : 1);
-    body.nv = type == JointType::FreeFlyer ? 6 : (type == JointType::Root ? 0 : 1);
+    const bool no_dof = type == JointType::Root || type == JointType::Fixed;
+    body.nq = type == JointType::FreeFlyer ? 7 : (no_dof ? 0 : 1);
+    body.nv = type == JointType::FreeFlyer ? 6 : (no_dof ? 0 : 1);
     model_.nq += body.nq;
     model_.nv += body.nv;
     const int index = model_.numBodies();
@@ -145,7 +161,11 @@ class TreeBuilder {
       const Transform placement = body_M_link * toTransform(joint->parent_to_joint_origin_transform);
       switch (joint->type) {
         case urdf::Joint::FIXED:
-          visitLink(child, body, placement, FrameKind::FixedLink);
+          if (isKeptFixed(joint->name))
+            addBody(child, body, JointType::Fixed, joint->name, placement, Vector3::UnitZ(),
+                    nullptr, false);
+          else
+            visitLink(child, body, placement, FrameKind::FixedLink);
           break;
         case urdf::Joint::REVOLUTE:
         case urdf::Joint::CONTINUOUS:
@@ -172,6 +192,12 @@ class TreeBuilder {
     }
   }
 
+ bool isKeptFixed(const std::string& joint_name) const {
+    for (const std::string& k : kept_fixed_)
+      if (k == joint_name) return true;
+    return false;
+  }
+
  public:
   [[noreturn]] void fail(const std::string& what) const { throw ModelError(source_ + ": " + what); }
 
@@ -189,6 +215,7 @@ class TreeBuilder {
   const urdf::ModelInterface& urdf_;
   std::string source_;
   Model& model_;
+  std::vector<std::string> kept_fixed_;
   std::vector<double> lower_, upper_, velocity_, effort_;
 };
 
@@ -217,7 +244,8 @@ Model buildModelFromUrdfString(const std::string& xml, const UrdfModelOptions& o
                         (options.base == UrdfModelOptions::Base::Auto && root->name != "world");
   model.base = floating ? BaseType::Floating : BaseType::Fixed;
 
-  TreeBuilder builder(*urdf, source_name, model);
+  TreeBuilder builder(*urdf, source_name, model, options.sensor_joints);
+  builder.checkKeptFixedJoints();
   if (floating && root->name == "world")
     builder.fail("root link 'world' cannot be a floating base (remove it or use a fixed base)");
   builder.addBody(root, -1, floating ? JointType::FreeFlyer : JointType::Root,

@@ -5,7 +5,10 @@
 // Conventions (docs/conventions.md):
 // - Bodies are stored in topological order: parent index < child index, body 0
 //   is the root. Fixed joints are merged: a body is a set of URDF links rigidly
-//   attached to each other; every URDF link stays available as a Frame.
+//   attached to each other; every URDF link stays available as a Frame. A fixed
+//   joint named in UrdfModelOptions::sensor_joints is kept instead: its child
+//   link starts a body of its own, attached by a JointType::Fixed joint (no
+//   coordinate), so that the model can be cut there (F/T sensors).
 // - Body frame = URDF frame of the body's first link = its joint frame.
 // - Floating base: q = [p (3), quaternion x y z w (4), joints], v = [v_b (3),
 //   w_b (3), joint rates], where v_b is the velocity of the base origin and w_b
@@ -21,7 +24,9 @@
 
 namespace hierarch {
 
-enum class JointType { Root, FreeFlyer, Revolute, Prismatic };
+/// Fixed: a zero-DoF joint between two bodies (a kept fixed joint, see
+/// UrdfModelOptions::sensor_joints); nq = nv = 0.
+enum class JointType { Root, FreeFlyer, Revolute, Prismatic, Fixed };
 
 enum class BaseType { Fixed, Floating };
 

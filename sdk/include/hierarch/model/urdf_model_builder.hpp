@@ -1,6 +1,7 @@
 #pragma once
 // Builds a Model from a URDF description (parsed by urdfdom).
 #include <string>
+#include <vector>
 
 #include "hierarch/model/model.hpp"
 #include "hierarch/model/model_error.hpp"
@@ -11,11 +12,19 @@ struct UrdfModelOptions {
   enum class Base { Auto, Fixed, Floating };
   /// Auto: fixed when the root link is called "world", floating otherwise.
   Base base = Base::Auto;
+  /// Fixed joints kept as joints (F/T sensor joints): the child link of each
+  /// starts a body of its own, attached by a zero-DoF JointType::Fixed joint,
+  /// instead of being merged into the parent body. Each side keeps its own
+  /// inertia, so the model can be cut at the joint; kinematics and dynamics
+  /// are those of the merged model. Every name must be a fixed joint of the
+  /// URDF (ModelError otherwise).
+  std::vector<std::string> sensor_joints;
 };
 
 /// Throws ModelError naming the file and the link or joint at fault when the
 /// file is missing or malformed, an inertia is not physical, or a joint type
-/// is not supported (floating and planar joints inside the tree).
+/// is not supported (floating and planar joints inside the tree), or a name
+/// in options.sensor_joints is not a fixed joint.
 Model buildModelFromUrdfFile(const std::string& path, const UrdfModelOptions& options = {});
 Model buildModelFromUrdfString(const std::string& xml, const UrdfModelOptions& options = {},
                                const std::string& source_name = "<string>");
