@@ -108,3 +108,9 @@ foreach(sandbox_test scenario_parsing_test spring_table_test k1_run_test)
   target_compile_definitions(${sandbox_test} PRIVATE HIERARCH_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/sandbox/scenarios")
   add_dependencies(${sandbox_test} hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_ghc)
 endforeach()
+
+# Estimation from F/T sensors (sensor joints, sub-trees, contact wrenches) and CoP / FRI.
+hierarch_test(sensor_joints_test estimation/sensor_joints_test.cpp)
+hierarch_test(contact_wrench_estimator_test estimation/contact_wrench_estimator_test.cpp)
+hierarch_test(center_of_pressure_test estimation/center_of_pressure_test.cpp)
+hierarch_allocation_test(estimation_no_allocation_test estimation/estimation_no_allocation_test.cpp)
