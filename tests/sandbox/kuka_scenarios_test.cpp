@@ -34,20 +34,12 @@ double error(const RunMetrics& m, const std::string& phase, const std::string& t
   return NAN;
 }
 
-// |qdot| <= 1 + 1e-3, torque violation <= 1e-6, every step solved
-// (allowed_failures > 0 only for the known HQP numerical errors below).
-void expectLimits(const RunResult& r, int allowed_failures = 0) {
-  EXPECT_LE(r.failed_steps, allowed_failures) << r.first_failure;
+// |qdot| <= 1 + 1e-3, torque violation <= 1e-6, every step solved.
+void expectLimits(const RunResult& r) {
+  EXPECT_EQ(r.failed_steps, 0) << r.first_failure;
   EXPECT_LE(r.metrics.max_abs_joint_velocity, 1.0 + 1e-3);
   EXPECT_LE(r.metrics.max_torque_violation, 1e-6);
 }
-
-// Known HQP problem (reported, solvers/ is not the sandbox's): a few isolated
-// steps of K1 and K3 return numerical-error "invalid-input" (K1 2 steps from
-// t = 6.603 s, K3 3 steps from t = 18.205 s, K3-lemniscate 2 from 15.885 s);
-// the fallback command is applied for one period. Tolerated here, strict in
-// KukaHqp.DISABLED_EveryStepSolved.
-constexpr int kHqpKnownFailures = 5;
 
 constexpr double kTop = 1e-4;  // m (rad for the posture): top task steady-state error when reachable
 // K1: the end-effector target (-0.2, 0, 0.3) is behind the plane x = -0.4; the
@@ -79,7 +71,7 @@ TEST(KukaK1, GhcTopElbowUnderActiveObstacle) {
 
 TEST(KukaK1, HqpReachesEveryReachableTopTarget) {
   const RunResult r = run("k1_priority_switching", "hqp");
-  expectLimits(r, kHqpKnownFailures);
+  expectLimits(r);
   EXPECT_GE(r.metrics.min_obstacle_distance, 0.02 - 1e-3);
   EXPECT_LE(error(r.metrics, "2▷1▷3", "elbow"), kTop);
   EXPECT_NEAR(error(r.metrics, "1▷2▷3", "end_effector"), kPlaneError, 1e-4);
@@ -135,11 +127,11 @@ TEST(KukaK3, StrictPriorityGhcFixedTargetsAfterReinsertion) {
 
 TEST(KukaK3, StrictPriorityHqpFixedTargets) {
   const RunResult r = run("k3_ghc_vs_hqp", "hqp");
-  expectLimits(r, kHqpKnownFailures);
+  expectLimits(r);
   expectStrictPriority(r, kTop, kTop);
 }
 
-TEST(KukaHqp, DISABLED_EveryStepSolved) {
+TEST(KukaHqp, EveryStepSolved) {
   for (const char* s : {"k1_priority_switching", "k3_ghc_vs_hqp", "k3_lemniscate"}) {
     const RunResult r = run(s, "hqp");
     EXPECT_EQ(r.failed_steps, 0) << s << ": " << r.first_failure;
@@ -150,7 +142,7 @@ TEST(KukaK3, StrictPriorityLemniscateGhcAndHqp) {
   for (const char* solver : {"ghc", "hqp"}) {
     SCOPED_TRACE(solver);
     const RunResult r = run("k3_lemniscate", solver);
-    expectLimits(r, std::string(solver) == "hqp" ? kHqpKnownFailures : 0);
+    expectLimits(r);
     expectStrictPriority(r, 1e-3, 1e-3);  // tracking a moving target (GHC: 2.4e-4 in 1▷3)
   }
 }
