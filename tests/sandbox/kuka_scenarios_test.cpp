@@ -81,10 +81,14 @@ TEST(KukaK1, HqpReachesEveryReachableTopTarget) {
 
 TEST(KukaK1g, LimitsAndObstacleWithGravity) {
   const RunResult r = run("k1g_priority_switching_gravity", "ghc");
-  EXPECT_EQ(r.failed_steps, 0) << r.first_failure;
-  EXPECT_LE(r.metrics.max_abs_joint_velocity, 1.0 + 1e-3);
-  EXPECT_LE(r.metrics.max_torque_violation, 1e-6);
+  expectLimits(r);
   EXPECT_GE(r.metrics.min_obstacle_distance, 0.02 - 1e-3);
+  ASSERT_EQ(r.metrics.phases.size(), 4u);
+  // The same top tasks as K1, with gravity compensated within the URDF's limits.
+  EXPECT_LE(error(r.metrics, "2▷1▷3", "elbow"), kTop);
+  EXPECT_NEAR(error(r.metrics, "1▷2▷3", "end_effector"), kPlaneError, 1e-4);
+  EXPECT_NEAR(error(r.metrics, "1▷3▷2", "end_effector"), kPlaneError, 1e-4);
+  EXPECT_LE(error(r.metrics, "3▷1▷2", "posture"), kTop);
 }
 
 // K3: the strict-priority property of Table I: in every phase the top task's
