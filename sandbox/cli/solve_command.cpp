@@ -45,7 +45,13 @@ int runSolve(const std::vector<std::string>& args) {
     w.key("tau").array(command.tau).key("qdd").array(command.qdd).key("wrenches").array(command.wrenches);
     w.key("tasks").beginArray();
     for (const TaskReport& t : command.tasks)
-      w.beginObject().key("name").value(t.name).key("residual").value(t.residual).key("level").value(t.level).endObject();
+      w.beginObject()
+          .key("name").value(t.name)
+          .key("residual").value(t.residual)
+          .key("objective_residual").value(t.objective_residual)
+          .key("error").value(t.error)
+          .key("level").value(t.level)
+          .endObject();
     w.endArray();
     w.key("status").value(toString(command.status));
     if (!command.message.empty()) w.key("message").value(command.message);
@@ -59,9 +65,10 @@ int runSolve(const std::vector<std::string>& args) {
     printVector("tau", command.tau);
     printVector("qdd", command.qdd);
     if (command.wrenches.size() > 0) printVector("wrenches", command.wrenches);
-    std::printf("%-24s %6s %14s %14s\n", "task", "level", "residual", "error");
+    std::printf("%-24s %6s %14s %14s %14s\n", "task", "level", "residual", "objective", "error");
     for (const TaskReport& t : command.tasks)
-      std::printf("%-24s %6d %14.6e %14.6e\n", t.name.c_str(), t.level, t.residual, t.error);
+      std::printf("%-24s %6d %14.6e %14.6e %14.6e\n", t.name.c_str(), t.level, t.residual, t.objective_residual,
+                  t.error);
   }
   return command.status == SolveStatus::Optimal ? 0 : 1;
 }

@@ -17,7 +17,7 @@ TEST(SolveCli, JsonHasTheDocumentedKeys) {
   const CliRun run = runCli("solve " + kKuka + " --json");
   EXPECT_EQ(run.exit_code, 0) << run.output;
   for (const char* key : {"\"tau\"", "\"qdd\"", "\"wrenches\"", "\"tasks\"", "\"name\": \"end_effector\"", "\"residual\"",
-                          "\"level\": 0", "\"status\": \"optimal\"", "\"iterations\"", "\"solve_time_us\""})
+                          "\"objective_residual\"", "\"error\"", "\"level\": 0", "\"status\": \"optimal\"", "\"iterations\"", "\"solve_time_us\""})
     EXPECT_NE(run.output.find(key), std::string::npos) << key << "\n" << run.output;
 }
 
