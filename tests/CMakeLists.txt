@@ -115,3 +115,5 @@ hierarch_test(sensor_joints_test estimation/sensor_joints_test.cpp)
 hierarch_test(contact_wrench_estimator_test estimation/contact_wrench_estimator_test.cpp)
 hierarch_test(center_of_pressure_test estimation/center_of_pressure_test.cpp)
 hierarch_allocation_test(estimation_no_allocation_test estimation/estimation_no_allocation_test.cpp)
+# H4: Bullet F/T readings against the SDK and the estimator (humanoid32, fixed base).
+hierarch_test(ft_sensing_test sandbox/ft_sensing_test.cpp)

@@ -10,6 +10,8 @@
   Put the root at z = 0.62 m above the ground to stand with both soles on z = 0.
   Axes: x forward, y left, z up at the root; every link frame is parallel to the root frame at q = 0.
   Standing height at q = 0 (sole to top of head): 1.04 m.
+  F/T SENSORS: the six *_ft links (massless) are in the chain: the elbow, the hip yaw and the sole
+  frame hang from *_arm_ft, *_leg_ft and *_foot_ft (docs/models.md, docs/estimation.md).
 -->
 <robot name="humanoid32">
   <material name="h_white"><color rgba="0.9 0.9 0.9 1.0"/></material>
@@ -255,9 +257,9 @@
   </joint>
   <link name="l_arm_ft"/>
   <joint name="l_elbow" type="revolute">
-    <parent link="l_upper_arm_link"/>
+    <parent link="l_arm_ft"/>
     <child link="l_elbow_link"/>
-    <origin xyz="0 0 -0.159" rpy="0 0 0"/>
+    <origin xyz="0 0 -0.079" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
     <limit lower="0" upper="1.85004900711" effort="20" velocity="10"/>
   </joint>
@@ -438,9 +440,9 @@
   </joint>
   <link name="r_arm_ft"/>
   <joint name="r_elbow" type="revolute">
-    <parent link="r_upper_arm_link"/>
+    <parent link="r_arm_ft"/>
     <child link="r_elbow_link"/>
-    <origin xyz="0 0 -0.159" rpy="0 0 0"/>
+    <origin xyz="0 0 -0.079" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
     <limit lower="0" upper="1.85004900711" effort="20" velocity="10"/>
   </joint>
@@ -598,9 +600,9 @@
   </joint>
   <link name="l_leg_ft"/>
   <joint name="l_hip_yaw" type="revolute">
-    <parent link="l_hip_roll_link"/>
+    <parent link="l_leg_ft"/>
     <child link="l_thigh_link"/>
-    <origin xyz="0 0 -0.089" rpy="0 0 0"/>
+    <origin xyz="0 0 -0.015" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-1.3962634016" upper="1.3962634016" effort="37" velocity="7.64"/>
   </joint>
@@ -708,9 +710,9 @@
   <link name="l_foot_ft"/>
   <!-- sole frame: centre of the bottom face of the foot box, x forward, z up -->
   <joint name="l_sole_joint" type="fixed">
-    <parent link="l_foot_link"/>
+    <parent link="l_foot_ft"/>
     <child link="l_sole"/>
-    <origin xyz="0.02 0 -0.065" rpy="0 0 0"/>
+    <origin xyz="0.02 0 -0.035" rpy="0 0 0"/>
   </joint>
   <link name="l_sole"/>
   <!-- right leg -->
@@ -768,9 +770,9 @@
   </joint>
   <link name="r_leg_ft"/>
   <joint name="r_hip_yaw" type="revolute">
-    <parent link="r_hip_roll_link"/>
+    <parent link="r_leg_ft"/>
     <child link="r_thigh_link"/>
-    <origin xyz="0 0 -0.089" rpy="0 0 0"/>
+    <origin xyz="0 0 -0.015" rpy="0 0 0"/>
     <axis xyz="0 0 -1"/>
     <limit lower="-1.3962634016" upper="1.3962634016" effort="37" velocity="7.64"/>
   </joint>
@@ -878,9 +880,9 @@
   <link name="r_foot_ft"/>
   <!-- sole frame: centre of the bottom face of the foot box, x forward, z up -->
   <joint name="r_sole_joint" type="fixed">
-    <parent link="r_foot_link"/>
+    <parent link="r_foot_ft"/>
     <child link="r_sole"/>
-    <origin xyz="0.02 0 -0.065" rpy="0 0 0"/>
+    <origin xyz="0.02 0 -0.035" rpy="0 0 0"/>
   </joint>
   <link name="r_sole"/>
 </robot>

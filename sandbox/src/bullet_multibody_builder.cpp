@@ -96,6 +96,7 @@ class MultiBodyAssembler {
         case urdf::Joint::FIXED:
           out_.multibody->setupFixed(i, child.mass, inertia, e.parent, rot_parent_to_this,
                                      parent_com_to_pivot, pivot_to_com, true);
+          out_.fixed_joint_links[e.joint->name] = i;
           break;
         case urdf::Joint::REVOLUTE:
         case urdf::Joint::CONTINUOUS:

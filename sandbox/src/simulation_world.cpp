@@ -7,6 +7,8 @@
 
 #include <stdexcept>
 
+#include "hierarch/model/model_error.hpp"
+
 namespace hierarch::sandbox {
 namespace {
 
@@ -55,6 +57,7 @@ SimulationWorld::~SimulationWorld() {
     if (o.body) world_->removeCollisionObject(o.body.get());
   objects_.clear();  // spring tables remove themselves
   for (auto& c : colliders_.colliders) world_->removeCollisionObject(c.get());
+  for (FtSensorLink& f : ft_sensors_) robot_.multibody->getLink(f.link).m_jointFeedback = nullptr;
   world_->removeMultiBody(robot_.multibody.get());
 }
 
@@ -150,6 +153,74 @@ double SimulationWorld::normalContactForce(int robot_link, int object) const {
     }
   }
   return total;
+}
+
+Vector3 SimulationWorld::contactForce(int robot_link, int object, Vector3* centroid) const {
+  const btCollisionObject* target = objects_[object].collider;
+  Vector3 total = Vector3::Zero(), weighted = Vector3::Zero();
+  double weight = 0.0;
+  if (target != nullptr) {
+    for (int m = 0; m < dispatcher_->getNumManifolds(); ++m) {
+      const btPersistentManifold* manifold = dispatcher_->getManifoldByIndexInternal(m);
+      const btCollisionObject* a = manifold->getBody0();
+      const btCollisionObject* b = manifold->getBody1();
+      const btCollisionObject* other = a == target ? b : (b == target ? a : nullptr);
+      if (other == nullptr) continue;
+      const btMultiBodyLinkCollider* link = btMultiBodyLinkCollider::upcast(other);
+      if (link == nullptr || link->m_multiBody != robot_.multibody.get()) continue;
+      if (robot_link != kAllLinks && link->m_link != robot_link) continue;
+      // The solver applies the impulses along the normal on B and the
+      // friction directions to body A (and their opposite to B).
+      const double sign = other == a ? 1.0 : -1.0;
+      for (int p = 0; p < manifold->getNumContacts(); ++p) {
+        const btManifoldPoint& pt = manifold->getContactPoint(p);
+        if (pt.getDistance() > manifold->getContactProcessingThreshold()) continue;
+        const btVector3 impulse = pt.m_normalWorldOnB * pt.getAppliedImpulse() +
+                                  pt.m_lateralFrictionDir1 * pt.m_appliedImpulseLateral1 +
+                                  pt.m_lateralFrictionDir2 * pt.m_appliedImpulseLateral2;
+        const Vector3 f = sign / options_.period * Vector3(impulse.x(), impulse.y(), impulse.z());
+        total += f;
+        const btVector3& at = other == a ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB();
+        const double w = pt.getAppliedImpulse();
+        weighted += w * Vector3(at.x(), at.y(), at.z());
+        weight += w;
+      }
+    }
+  }
+  if (centroid != nullptr) *centroid = weight > 0.0 ? Vector3(weighted / weight) : Vector3::Zero();
+  return total;
+}
+
+int SimulationWorld::addFtSensor(const std::string& fixed_joint) {
+  const auto it = robot_.fixed_joint_links.find(fixed_joint);
+  if (it == robot_.fixed_joint_links.end())
+    throw ModelError("F/T sensor '" + fixed_joint + "': not a fixed joint of the robot's URDF");
+  for (const FtSensorLink& f : ft_sensors_)
+    if (f.joint == fixed_joint) throw std::invalid_argument("F/T sensor '" + fixed_joint + "' added twice");
+  FtSensorLink f;
+  f.joint = fixed_joint;
+  f.link = it->second;
+  f.feedback = std::make_unique<btMultiBodyJointFeedback>();
+  f.feedback->m_reactionForces.setZero();
+  robot_.multibody->getLink(f.link).m_jointFeedback = f.feedback.get();
+  ft_sensors_.push_back(std::move(f));
+  return numFtSensors() - 1;
+}
+
+Vector6 SimulationWorld::ftReading(int sensor) const {
+  // Bullet (gJointFeedbackInWorldSpace and gJointFeedbackInJointFrame off):
+  // I^A a + p^A of the child link, the spatial force its joint transmits to
+  // the child's sub-tree, m_topVec the force and m_bottomVec the moment about
+  // the Bullet link frame (centre of mass, principal axes), in its axes.
+  const FtSensorLink& f = ft_sensors_[sensor];
+  const btSpatialForceVector& r = f.feedback->m_reactionForces;
+  const Transform& urdf_M_bullet = robot_.urdf_M_bullet[f.link + 1];
+  const Vector3 force = urdf_M_bullet.rotation * Vector3(r.m_topVec.x(), r.m_topVec.y(), r.m_topVec.z());
+  const Vector3 moment = urdf_M_bullet.rotation * Vector3(r.m_bottomVec.x(), r.m_bottomVec.y(), r.m_bottomVec.z()) +
+                         urdf_M_bullet.translation.cross(force);
+  Vector6 w;
+  w << force, moment;
+  return w;
 }
 
 int SimulationWorld::robotContactPoints() const {

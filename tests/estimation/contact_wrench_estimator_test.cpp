@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <random>
 
-#include "estimation/ft_humanoid.hpp"
+#include "estimation/humanoid_sensors.hpp"
 #include "hierarch/estimation/contact_wrench_estimator.hpp"
 #include "hierarch/model.hpp"
 
@@ -79,7 +79,7 @@ Vector6 randomWrench(std::mt19937& rng, double force, double moment) {
 
 class ContactWrenchEstimatorTest : public ::testing::Test {
  protected:
-  Model model = test::humanoidWithSensorsInChain(true);
+  Model model = test::humanoidWithSensors(true);
 };
 
 TEST_F(ContactWrenchEstimatorTest, RecoversContactWrenchesAndJointTorques) {

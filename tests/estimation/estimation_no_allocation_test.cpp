@@ -3,7 +3,7 @@
 
 #include <random>
 
-#include "estimation/ft_humanoid.hpp"
+#include "estimation/humanoid_sensors.hpp"
 #include "hierarch/estimation.hpp"
 #include "hierarch/model.hpp"
 #include "support/allocation_counter.hpp"
@@ -12,7 +12,7 @@ namespace hierarch {
 namespace {
 
 TEST(EstimationNoAllocation, EstimateIsAllocationFree) {
-  const Model model = test::humanoidWithSensorsInChain(true);
+  const Model model = test::humanoidWithSensors(true);
   ContactWrenchEstimator estimator(model, test::humanoidSensorJoints(),
                                    {{"l_sole", ContactType::Wrench, Vector3::UnitZ()},
                                     {"r_sole", ContactType::Wrench, Vector3::UnitZ()},

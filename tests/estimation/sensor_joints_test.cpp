@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "estimation/ft_humanoid.hpp"
+#include "estimation/humanoid_sensors.hpp"
 #include "hierarch/estimation/sensor_sub_trees.hpp"
 #include "hierarch/model.hpp"
 
@@ -68,28 +68,36 @@ TEST(SensorJoints, ShippedHumanoidSplitAtItsSensorFramesKeepsItsDynamics) {
   expectSameDynamics(merged, split);
 }
 
-TEST(SensorJoints, SensorsInTheChainSplitTheInertiaAndKeepTheDynamics) {
-  const Model merged = test::humanoidWithSensorsInChain(false);
-  const Model split = test::humanoidWithSensorsInChain(true);
-  // The child side of the foot sensor holds the sole and its own mass.
+TEST(SensorJoints, SensorsInTheChainCarryTheLinksBeyondThem) {
+  const Model split = test::humanoidWithSensors(true);
+  // The child side of the foot sensor holds the sole; the sensor links are
+  // massless, so the foot keeps its whole mass.
   const int foot = split.frames[split.frameIndex("l_foot_ft")].body;
   EXPECT_EQ(split.frames[split.frameIndex("l_sole")].body, foot);
-  EXPECT_NEAR(split.bodies[foot].inertia.mass, 0.3, 1e-15);
+  EXPECT_EQ(split.bodies[foot].inertia.mass, 0.0);
   EXPECT_NEAR(split.bodies[split.bodies[foot].parent].inertia.mass, 0.5832, 1e-15);
-  // Same poses as the shipped model at q = 0 (the re-attached joints kept their place).
-  const Model shipped = buildModelFromUrdfFile(test::projectModel("humanoid32"));
-  Data d0(shipped), d1(split);
-  const VectorX q = neutralConfiguration(shipped);
-  forwardKinematics(shipped, d0, q);
-  forwardKinematics(split, d1, q);
-  for (const Frame& f : shipped.frames)
-    EXPECT_LE((d0.oMf[shipped.frameIndex(f.name)].translation -
-               d1.oMf[split.frameIndex(f.name)].translation).norm(), 1e-12) << f.name;
-  expectSameDynamics(merged, split);
+  // The elbow and the hip yaw hang from the arm and leg sensors.
+  for (const char* side : {"l", "r"}) {
+    const std::string s(side);
+    const int elbow = split.frames[split.frameIndex(s + "_elbow_link")].body;
+    EXPECT_EQ(split.bodies[split.bodies[elbow].parent].joint_name, s + "_arm_ft_joint");
+    const int thigh = split.frames[split.frameIndex(s + "_thigh_link")].body;
+    EXPECT_EQ(split.bodies[split.bodies[thigh].parent].joint_name, s + "_leg_ft_joint");
+  }
+  // Poses at q = 0 as before the re-attachment (docs/models.md, URDF header).
+  Data d(split);
+  forwardKinematics(split, d, neutralConfiguration(split));
+  auto at = [&](const char* frame) { return d.oMf[split.frameIndex(frame)].translation; };
+  EXPECT_LE((at("l_sole") - Vector3(0.02, 0.07, -0.62)).norm(), 1e-12);
+  EXPECT_LE((at("r_sole") - Vector3(0.02, -0.07, -0.62)).norm(), 1e-12);
+  EXPECT_LE((at("r_elbow_link") - at("r_upper_arm_link") - Vector3(0, 0, -0.159)).norm(), 1e-12);
+  EXPECT_LE((at("r_arm_ft") - at("r_upper_arm_link") - Vector3(0, 0, -0.08)).norm(), 1e-12);
+  EXPECT_LE((at("l_thigh_link") - at("l_hip_roll_link") - Vector3(0, 0, -0.089)).norm(), 1e-12);
+  EXPECT_LE((at("l_foot_ft") - at("l_foot_link") - Vector3(0, 0, -0.03)).norm(), 1e-12);
 }
 
 TEST(SensorJoints, SubTreesOfTheHumanoid) {
-  const Model model = test::humanoidWithSensorsInChain(true);
+  const Model model = test::humanoidWithSensors(true);
   const SensorSubTrees trees(model, test::humanoidSensorJoints());
   ASSERT_EQ(trees.numSensors(), 6);
   ASSERT_EQ(trees.numSubTrees(), 7);

@@ -22,6 +22,8 @@ struct BulletMultiBody {
   std::vector<std::string> link_names;
   /// URDF joint name of each movable joint -> Bullet link index.
   std::map<std::string, int> joint_links;
+  /// URDF joint name of each fixed joint -> Bullet link index (its child link).
+  std::map<std::string, int> fixed_joint_links;
   /// Per Bullet link (index + 1, 0 = base): the Bullet link frame (centre of
   /// mass, principal axes) in the URDF link frame.
   std::vector<Transform> urdf_M_bullet;

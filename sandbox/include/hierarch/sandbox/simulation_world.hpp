@@ -9,6 +9,7 @@
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointFeedback.h>
 
 #include <memory>
 #include <string>
@@ -66,6 +67,27 @@ class SimulationWorld {
   /// the dispatcher's persistent manifolds of the last step.
   static constexpr int kAllLinks = -100;
   double normalContactForce(int robot_link, int object) const;
+  /// Total contact force (N, world axes) that the object exerts on one robot
+  /// link (or on the whole robot, kAllLinks): normal and friction impulses of
+  /// the last step's manifold points divided by the period. `centroid`, when
+  /// given, receives the force-weighted mean of the contact points (world),
+  /// the origin when there is no force.
+  Vector3 contactForce(int robot_link, int object, Vector3* centroid = nullptr) const;
+
+  /// Six-axis F/T sensor at a URDF fixed joint (docs/estimation.md): Bullet's
+  /// joint feedback (btMultiBodyJointFeedback, as pybullet's
+  /// enableJointForceTorqueSensor) on the joint's child link. Returns its
+  /// index. Throws ModelError when the name is not a fixed joint of the URDF,
+  /// std::invalid_argument when it is added twice. Call before stepping.
+  int addFtSensor(const std::string& fixed_joint);
+  int numFtSensors() const { return static_cast<int>(ft_sensors_.size()); }
+  const std::string& ftSensorJoint(int sensor) const { return ft_sensors_[sensor].joint; }
+  /// Reading of the last step: the wrench [force; moment] that the parent
+  /// side exerts on the child side, moment about the sensor frame origin (the
+  /// child link's URDF frame), in its axes — ContactWrenchEstimator's
+  /// convention. Zero before the first step.
+  Vector6 ftReading(int sensor) const;
+
   /// Contact points (within the processing threshold) that involve the robot.
   int robotContactPoints() const;
   /// Signed distance of a point to a plane object (positive on its normal's side).
@@ -91,6 +113,12 @@ class SimulationWorld {
   BulletStateMapping mapping_;
   BulletLinkColliders colliders_;
   std::vector<Object> objects_;
+  struct FtSensorLink {
+    std::string joint;
+    int link = -1;
+    std::unique_ptr<btMultiBodyJointFeedback> feedback;
+  };
+  std::vector<FtSensorLink> ft_sensors_;
   VectorX tau_;
   double time_ = 0.0;
 };
