@@ -117,3 +117,5 @@ hierarch_test(center_of_pressure_test estimation/center_of_pressure_test.cpp)
 hierarch_allocation_test(estimation_no_allocation_test estimation/estimation_no_allocation_test.cpp)
 # H4: Bullet F/T readings against the SDK and the estimator (humanoid32, fixed base).
 hierarch_test(ft_sensing_test sandbox/ft_sensing_test.cpp)
+target_compile_definitions(ft_sensing_test PRIVATE HIERARCH_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/sandbox/scenarios")
+add_dependencies(ft_sensing_test hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_ghc)

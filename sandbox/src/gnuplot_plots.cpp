@@ -101,6 +101,17 @@ PlotResult drawPlots(const PlotRequest& r) {
     gp << "set title 'contact force'\nset ylabel 'N'\nplot " << data << " using 1:" << r.contact_force + 1
        << " with lines title 'measured', " << r.force_reference << " with lines dt 2 title 'reference'\n";
   }
+  // 6b. Estimated contact force (F/T sensors) against Bullet's.
+  if (r.estimated_force >= 0) {
+    output("wrench_estimation.png");
+    gp << "set title 'contact force: estimated from the F/T sensors vs Bullet'\nset ylabel 'N'\nplot ";
+    const char* axis[3] = {"x", "y", "z"};
+    for (int k = 0; k < 3; ++k)
+      gp << (k ? ", " : "") << data << " using 1:" << r.estimated_force + k + 1 << " with lines lw 2 title 'estimated f_"
+         << axis[k] << "', " << data << " using 1:" << r.bullet_force + k + 1 << " with lines dt 2 title 'Bullet f_"
+         << axis[k] << "'";
+    gp << "\n";
+  }
   // 7. Integrated |jerk|.
   if (r.jerk_integral >= 0) {
     output("jerk.png");

@@ -35,6 +35,21 @@ void computeRunMetrics(SimulationLog& log, const MetricsColumns& c, const std::v
     }
   }
   m.contact_force_rms_error = c.contact_force < 0 ? nan : (force_n > 0 ? std::sqrt(force_sq / force_n) : nan);
+  m.has_wrench_estimation = c.estimated_force >= 0;
+  if (m.has_wrench_estimation) {
+    double sq = 0.0, first = std::numeric_limits<double>::infinity();
+    int n = 0;
+    for (int r = 0; r < rows; ++r) {
+      Vector3 e, b;
+      for (int k = 0; k < 3; ++k) e[k] = log.at(r, c.estimated_force + k), b[k] = log.at(r, c.bullet_force + k);
+      if (!(b.norm() > 0.0)) continue;  // not in contact
+      if (std::isinf(first)) first = log.at(r, c.time);
+      if (log.at(r, c.time) < first + c.estimation_settle - 1e-9) continue;
+      sq += (e - b).squaredNorm();
+      ++n;
+    }
+    m.wrench_estimation_rms_error = n > 0 ? std::sqrt(sq / n) : nan;
+  }
 
   // Jerk by second differences of the measured joint velocities:
   // dddq_k = (v_k - 2 v_{k-1} + v_{k-2}) / dt^2, integrated as sum |dddq| dt.
@@ -88,6 +103,7 @@ std::string metricsJson(const RunMetrics& m) {
   w.key("max_torque_violation").value(m.max_torque_violation);
   w.key("integrated_jerk_total").value(m.integrated_jerk_total);
   w.key("contact_force_rms_error").value(m.contact_force_rms_error);
+  if (m.has_wrench_estimation) w.key("wrench_estimation_rms_error").value(m.wrench_estimation_rms_error);
   w.key("phases").beginArray();
   for (const PhaseMetrics& p : m.phases) {
     w.beginObject();

@@ -270,6 +270,28 @@ Scenario parseScenario(const ConfigNode& root) {
     s.obstacle_frame = o.frame;
     s.obstacle_object = o.object;
   }
+  if (root.has("ft_sensors")) {
+    s.ft_sensors_node = root.child("ft_sensors", "ft_sensors");
+    if (!s.ft_sensors_node.isSequence()) s.ft_sensors_node.fail("expected a list of fixed joint names");
+    for (const YAML::Node& j : s.ft_sensors_node.yaml()) {
+      if (!j.IsScalar()) s.ft_sensors_node.fail("expected a list of fixed joint names");
+      s.ft_sensors.push_back(j.as<std::string>());
+    }
+  }
+  if (root.has("wrench_estimation")) {
+    const ConfigNode w = root.child("wrench_estimation", "wrench_estimation");
+    if (!w.isMap()) w.fail("expected a map {sensor, contact_frame, type, object, settle}");
+    s.wrench_estimation_node = w;
+    s.has_wrench_estimation = true;
+    s.estimation_sensor = w.get<std::string>("sensor");
+    s.estimation_frame = w.get<std::string>("contact_frame");
+    s.estimation_type = w.get<std::string>("type", "force");
+    if (s.estimation_type != "force" && s.estimation_type != "wrench")
+      w.failAt("type", "unknown contact type '" + s.estimation_type + "'; known: force, wrench");
+    s.estimation_object = w.get<std::string>("object");
+    s.estimation_settle = positive(w, "settle", 0.0, true);
+    w.checkNoUnknownKeys();
+  }
   s.tracked_frame = root.get<std::string>("ee_frame", "");
   root.checkNoUnknownKeys();
   return s;

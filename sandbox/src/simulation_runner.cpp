@@ -1,5 +1,6 @@
 #include "hierarch/sandbox/simulation_runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -7,6 +8,9 @@
 #include <limits>
 
 #include "hierarch/config/closest_name.hpp"
+#include "hierarch/estimation/contact_wrench_estimator.hpp"
+#include "hierarch/model/model_error.hpp"
+#include "hierarch/model/urdf_model_builder.hpp"
 #include "hierarch/problem/controller.hpp"
 #include "hierarch/sandbox/gnuplot_plots.hpp"
 #include "hierarch/sandbox/scenario_director.hpp"
@@ -137,6 +141,46 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
   if (!scenario.tracked_frame.empty() && tracked_link < -1)
     scenario.root.failAt("ee_frame", "unknown robot frame '" + tracked + "'");
 
+  // F/T sensors (Bullet joint feedback) and the contact-wrench estimation on their readings.
+  std::vector<std::string> ft_joints = scenario.ft_sensors;
+  if (scenario.has_wrench_estimation &&
+      std::find(ft_joints.begin(), ft_joints.end(), scenario.estimation_sensor) == ft_joints.end())
+    ft_joints.push_back(scenario.estimation_sensor);
+  for (const std::string& j : ft_joints) {
+    try {
+      world.addFtSensor(j);
+    } catch (const std::exception& e) {
+      (scenario.ft_sensors_node.valid() ? scenario.ft_sensors_node : scenario.wrench_estimation_node).fail(e.what());
+    }
+  }
+  std::unique_ptr<Model> estimation_model;
+  std::unique_ptr<ContactWrenchEstimator> estimator;
+  std::unique_ptr<Data> estimation_data;
+  int estimation_frame = -1, estimation_object = -1;
+  if (scenario.has_wrench_estimation) {
+    const ConfigNode& node = scenario.wrench_estimation_node;
+    estimation_object = object_index(node, scenario.estimation_object);
+    try {
+      UrdfModelOptions split;
+      split.base = model.base == BaseType::Fixed ? UrdfModelOptions::Base::Fixed : UrdfModelOptions::Base::Floating;
+      split.sensor_joints = ft_joints;
+      estimation_model = std::make_unique<Model>(buildModelFromUrdfFile(model.source, split));
+      estimator = std::make_unique<ContactWrenchEstimator>(
+          *estimation_model, ft_joints,
+          std::vector<ContactSpec>{{scenario.estimation_frame,
+                                    scenario.estimation_type == "wrench" ? ContactType::Wrench : ContactType::Force}});
+    } catch (const std::exception& e) {
+      node.fail(e.what());
+    }
+    estimation_data = std::make_unique<Data>(*estimation_model);
+    estimation_frame = estimation_model->frameIndex(scenario.estimation_frame);
+  }
+  Matrix6X ft_readings(6, world.numFtSensors());
+  const VectorX zero_qdd = VectorX::Zero(model.nv);
+  RobotState measured;
+  measured.q = VectorX::Zero(model.nq);
+  measured.v = VectorX::Zero(model.nv);
+
   ScenarioDirector director(scenario, *controller, world);
 
   // --- Log columns ---------------------------------------------------------
@@ -177,6 +221,18 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
   if (scenario.has_force_reference) mc.contact_force = log.addColumn("contact_force");
   mc.force_reference = scenario.force_reference.force_above;
   mc.force_settle = scenario.force_settle;
+  std::vector<int> ft_cols;
+  for (const std::string& j : scenario.ft_sensors)
+    for (const char* c : {"fx", "fy", "fz", "mx", "my", "mz"}) ft_cols.push_back(log.addColumn("ft_" + j + "_" + c));
+  if (estimator) {
+    mc.estimated_force = log.addColumn("estimated_force_x");
+    log.addColumn("estimated_force_y");
+    log.addColumn("estimated_force_z");
+    mc.bullet_force = log.addColumn("bullet_force_x");
+    log.addColumn("bullet_force_y");
+    log.addColumn("bullet_force_z");
+    mc.estimation_settle = scenario.estimation_settle;
+  }
   const int ee_x = tracked_link >= -1 ? log.addColumn("ee_x") : -1;
   const int ee_y = tracked_link >= -1 ? log.addColumn("ee_y") : -1;
   const int ee_z = tracked_link >= -1 ? log.addColumn("ee_z") : -1;
@@ -245,6 +301,17 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
     if (obstacle.present)
       row[mc.distance] = obstacle.normal.dot(world.linkPose(obstacle.link).translation) - obstacle.offset;
     if (scenario.has_force_reference) row[mc.contact_force] = world.normalContactForce(force_link, force_object);
+    for (int k = 0; k < world.numFtSensors(); ++k) ft_readings.col(k) = world.ftReading(k);
+    for (std::size_t c = 0; c < ft_cols.size(); ++c) row[ft_cols[c]] = ft_readings(c % 6, static_cast<int>(c / 6));
+    if (estimator) {
+      // The state the readings belong to (after the step); static: q'' = 0.
+      world.readRobotState(measured);
+      estimator->estimate(measured.q, measured.v, zero_qdd, ft_readings);
+      forwardKinematics(*estimation_model, *estimation_data, measured.q);
+      const Vector3 f = estimation_data->oMf[estimation_frame].rotation * estimator->contactWrench(0).head<3>();
+      const Vector3 b = world.contactForce(SimulationWorld::kAllLinks, estimation_object);
+      for (int i = 0; i < 3; ++i) row[mc.estimated_force + i] = f[i], row[mc.bullet_force + i] = b[i];
+    }
     if (ee_x >= 0) {
       const Vector3 p = world.linkPose(tracked_link).translation;
       row[ee_x] = p.x(), row[ee_y] = p.y(), row[ee_z] = p.z();
@@ -308,6 +375,8 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
     plot.distance = mc.distance;
     plot.min_distance = obstacle.min_distance;
     plot.contact_force = mc.contact_force;
+    plot.estimated_force = mc.estimated_force;
+    plot.bullet_force = mc.bullet_force;
     plot.force_reference = mc.force_reference;
     plot.jerk_integral = mc.jerk_integral;
     const PlotResult plots = drawPlots(plot);

@@ -15,7 +15,16 @@
 #include "estimation/humanoid_sensors.hpp"
 #include "hierarch/estimation/contact_wrench_estimator.hpp"
 #include "hierarch/model.hpp"
+#include "hierarch/sandbox/simulation_runner.hpp"
 #include "hierarch/sandbox/simulation_world.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#ifndef HIERARCH_SCENARIOS_DIR
+#define HIERARCH_SCENARIOS_DIR HIERARCH_PROJECT_MODELS_DIR "/../scenarios"
+#endif
 
 namespace hierarch {
 namespace {
@@ -136,6 +145,27 @@ TEST(FtSensing, EstimatedForearmForceMatchesBulletsContactForce) {
   EXPECT_GT(mean_force, 5.0);
   EXPECT_LE(worst_total_gap, 1e-9);  // only the forearm touches the box
   EXPECT_LE(rms, 0.02 * mean_force);
+}
+
+// The scenario of the same run under the GHC controller (elbow task above a
+// whole-body posture): the F/T columns are logged and the metric is there.
+TEST(FtSensing, ForearmPressScenarioReportsTheEstimationError) {
+  sandbox::RunOptions options;
+  options.plots = false;
+  options.out_dir = (std::filesystem::temp_directory_path() / "hierarch_h4_forearm_press").string();
+  const auto r = sandbox::runScenario(std::string(HIERARCH_SCENARIOS_DIR) + "/h4_forearm_press.yaml", options);
+  EXPECT_EQ(r.failed_steps, 0) << r.first_failure;
+  ASSERT_TRUE(r.metrics.has_wrench_estimation);
+  std::printf("scenario: wrench_estimation_rms_error %.4e N\n", r.metrics.wrench_estimation_rms_error);
+  EXPECT_LE(r.metrics.wrench_estimation_rms_error, 0.5);
+  std::ifstream csv(r.log_csv);
+  std::string header;
+  std::getline(csv, header);
+  for (const char* c : {"ft_r_arm_ft_joint_fz", "ft_l_foot_ft_joint_mz", "estimated_force_z", "bullet_force_z"})
+    EXPECT_NE(header.find(c), std::string::npos) << c;
+  std::stringstream json;
+  json << std::ifstream(r.metrics_json).rdbuf();
+  EXPECT_NE(json.str().find("\"wrench_estimation_rms_error\""), std::string::npos);
 }
 
 }  // namespace

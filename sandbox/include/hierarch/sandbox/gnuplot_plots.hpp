@@ -21,6 +21,7 @@ struct PlotRequest {
   int distance = -1;
   double min_distance = 0.0;
   int contact_force = -1;
+  int estimated_force = -1, bullet_force = -1;  ///< first of 3 columns (world x, y, z), -1: none
   double force_reference = 0.0;
   int jerk_integral = -1;
 };

@@ -26,6 +26,11 @@ struct RunMetrics {
   double max_torque_violation = 0.0;
   double integrated_jerk_total = 0.0;
   double contact_force_rms_error = 0.0;  ///< NaN (null) without a force reference
+  /// With `wrench_estimation`: rms |estimated - Bullet| contact force (N) over
+  /// the periods in contact from `settle` s after the first contact; the key is
+  /// in metrics.json only then.
+  bool has_wrench_estimation = false;
+  double wrench_estimation_rms_error = 0.0;
   std::vector<PhaseMetrics> phases;
 };
 
@@ -39,7 +44,9 @@ struct MetricsColumns {
   int contact_force = -1;     ///< -1: no force reference
   double force_reference = 0.0;
   double force_settle = 0.0;  ///< s after the first contact before the force error counts
-  int jerk = -1, jerk_integral = -1;  ///< columns this function fills
+  int jerk = -1, jerk_integral = -1;
+  int estimated_force = -1, bullet_force = -1;  ///< first of 3 columns (x, y, z world), -1: none
+  double estimation_settle = 0.0;  ///< columns this function fills
 };
 
 /// Fills the jerk columns of the log and computes every metric but the names and timings.

@@ -72,6 +72,15 @@ struct Scenario {
   bool has_obstacle = false;            ///< `obstacle: {frame, object}` (a plane of the scene)
   std::string obstacle_frame, obstacle_object;
   ConfigNode obstacle_node;
+  /// `ft_sensors: [fixed joints]`: Bullet F/T readings logged as ft_<joint>_{fx..mz}.
+  std::vector<std::string> ft_sensors;
+  ConfigNode ft_sensors_node;
+  /// `wrench_estimation: {sensor, contact_frame, type, object, settle}`: ContactWrenchEstimator
+  /// on the Bullet readings against Bullet's contact force (wrench_estimation_rms_error).
+  bool has_wrench_estimation = false;
+  std::string estimation_sensor, estimation_frame, estimation_type = "force", estimation_object;
+  double estimation_settle = 0.0;  ///< s after the first contact before the error counts
+  ConfigNode wrench_estimation_node;
   std::string tracked_frame;            ///< `ee_frame:` for the path plot ("" = first cartesian task's frame)
   ConfigNode root;
 };
