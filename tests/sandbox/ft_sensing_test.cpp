@@ -7,8 +7,13 @@
 //  (b) pressing, ContactWrenchEstimator (a pure force at r_forearm) fed with
 //      the Bullet readings recovers the force Bullet's contact manifolds
 //      report between the forearm link and the box.
-// WORK IN PROGRESS (H4): DISABLED until the Bullet joint-feedback convention is settled: free arm at
-// rest, Bullet reads r_arm f_z 17.64 N vs 10.48 N predicted, l_arm 11.13 vs 10.48, legs 42.30 vs 40.67.
+// WORK IN PROGRESS (H4, issue 6 open): DISABLED. Free arm at rest, Bullet reads
+// r_arm f_z 17.64 N vs 10.48 N predicted, l_arm 11.13 vs 10.48, legs 42.30 vs
+// 40.67. Likely cause: the known defect of btMultiBody's joint feedback with
+// torque-controlled joints (bullet3 issues #2966, #4451, #4604: readings off,
+// applied joint torques counted twice), fixed upstream by bullet3 PR #4583
+// (2024), after the Debian package's 3.24. To check first with zero joint
+// torques on a single fixed-joint chain.
 #include <gtest/gtest.h>
 
 #include <cmath>
