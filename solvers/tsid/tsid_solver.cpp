@@ -20,12 +20,29 @@
 // ignored. Within a level a task of weight w has its rows scaled by sqrt(w).
 //
 // YAML (solver node): type: tsid, levels (from Priorities),
-//                     rank_tolerance: relative truncation (default 1e-9).
+//                     rank_tolerance: relative truncation (default 1e-9),
+//                     force_distribution: none | momentum | min-torque (below).
+//
+// Force distribution (planar contacts only). The contact wrenches are fixed
+// before the motion tasks, from a centroidal-momentum-rate reference
+//   Hdot* = [m xdd_c* ; -K_w L],   xdd_c* from the CoM task (`com_task`),
+// by f = f_p + Z z, where f are the wrenches at each contact's `centre`
+// (local axes), A f + [m g; 0] = Hdot* (A: the 6 x 6n map to the total wrench
+// at the CoM), f_p = W^-1 A^T (A W^-1 A^T)^-1 (Hdot* - [m g; 0]) (W = diag of
+// 1 for forces, `moment_weight` for moments), Z an orthonormal basis of
+// null(A); `momentum`: z = 0; `min-torque`: z = argmin |tau(f)|^2 by a QP,
+// with optional friction pyramids, CoP rectangles and |M_x| bounds. The CoM
+// task itself leaves the recursion (the momentum rate is fixed by f).
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
+
+#include <Eigen/Cholesky>
+#include <memory>
 
 #include "../row_space_elimination.hpp"
+#include "hierarch/model/centroidal.hpp"
 #include "hierarch/config/config_error.hpp"
 #include "hierarch/problem/hierarchy_solver.hpp"
 #include "hierarch/registry/plugin_api.hpp"
@@ -42,6 +59,7 @@ class TsidSolver final : public HierarchySolver {
     setup.config.has("regularization");  // accepted (other solvers' key), unused
     nv_ = layout_.nv(), na_ = layout_.numActuated(), nw_ = layout_.numWrenches();
     nx_ = layout_.size(), ny_ = nv_ + nw_;
+    readDistribution(setup);
   }
 
   const char* type() const override { return "tsid"; }
@@ -60,16 +78,29 @@ class TsidSolver final : public HierarchySolver {
       }
     }
     if (eom_ < 0) throw ConfigError("solver 'tsid' needs an 'equation-of-motion' constraint (it computes tau from it)");
-    // Wrench tasks first (in their level order), then the motion tasks.
+    com_task_ = -1;
+    if (mode_ != Distribution::None) {
+      for (std::size_t t = 0; t < tasks.size() && com_task_ < 0; ++t)
+        if (com_task_name_.empty() ? std::strcmp(tasks[t]->type(), "com") == 0 : tasks[t]->name() == com_task_name_)
+          com_task_ = static_cast<int>(t);
+      if (com_task_ < 0 || std::strcmp(tasks[com_task_]->type(), "com") != 0)
+        throw ConfigError("solver 'tsid': force_distribution needs a 'com' task" +
+                          (com_task_name_.empty() ? std::string() : " named '" + com_task_name_ + "'"));
+    }
+    // Wrench tasks first (in their level order), then the motion tasks. With a
+    // force distribution the wrenches are fixed: no wrench task, no CoM task.
     stages_.clear();
     for (int pass = 0; pass < 2; ++pass)
       for (const auto& level : priorities.levels) {
         std::vector<int> stage;
-        for (const int t : level)
+        for (const int t : level) {
+          if (mode_ != Distribution::None && (tasks[t]->isWrenchTask() || t == com_task_)) continue;
           if (tasks[t]->isWrenchTask() == (pass == 0)) stage.push_back(t);
+        }
         if (!stage.empty()) stages_.push_back(stage);
       }
     int max_rows = std::max(n_eq_, 1);
+    if (mode_ != Distribution::None) max_rows = std::max(max_rows, nw_);
     for (const auto& stage : stages_) {
       int rows = 0;
       for (const int t : stage) rows += tasks[t]->dimension();
@@ -85,10 +116,11 @@ class TsidSolver final : public HierarchySolver {
     y_ = VectorX::Zero(ny_);
     order_.assign(max_rows, 0);
     scratch_ = VectorX::Zero(std::max(max_rows, ny_) + 1);
-    configured_ = !stages_.empty();
+    configured_ = !stages_.empty() || mode_ != Distribution::None;
+    if (mode_ != Distribution::None) configureDistribution();
   }
 
-  void solve(const ControlContext&, const std::vector<Task*>& tasks, const std::vector<Constraint*>& constraints,
+  void solve(const ControlContext& ctx, const std::vector<Task*>& tasks, const std::vector<Constraint*>& constraints,
              SolverOutput& out) override {
     out.iterations = 0;
     if (!configured_) {
@@ -128,6 +160,14 @@ class TsidSolver final : public HierarchySolver {
         return;
       }
     }
+    if (mode_ != Distribution::None) {
+      distribute(ctx, *tasks[com_task_]);
+      // Rows [0 I] y = C f: the wrenches at the contact frames' origins.
+      Ay_.topRows(nw_).setZero();
+      Ay_.block(0, nv_, nw_, nw_).setIdentity();
+      by_.head(nw_).noalias() = C_ * f_;
+      c0 = step(nw_, c0);
+    }
     for (const auto& stage : stages_) {
       if (c0 == ny_) break;  // no freedom left
       int rows = 0;
@@ -137,6 +177,12 @@ class TsidSolver final : public HierarchySolver {
         rows = reduce(task.matrix(), task.vector(), std::sqrt(task.weight()), rows);
       }
       if (rows > 0) c0 = step(rows, c0);
+    }
+    if (mode_ == Distribution::MinTorque && !minimizeTorque()) {
+      out.status = SolveStatus::Infeasible;
+      out.message = "min-torque force distribution: the QP failed";
+      out.x.setZero();
+      return;
     }
     out.x.segment(layout_.qddOffset(), nv_) = y_.head(nv_);
     out.x.segment(layout_.wrenchOffset(), nw_) = y_.tail(nw_);
@@ -183,7 +229,201 @@ class TsidSolver final : public HierarchySolver {
     return c0 + rank;
   }
 
+  enum class Distribution { None, Momentum, MinTorque };
+
+  void readDistribution(const SolverSetup& setup) {
+    const ConfigNode& c = setup.config;
+    const std::string mode = c.get<std::string>("force_distribution", "none");
+    if (mode == "none") mode_ = Distribution::None;
+    else if (mode == "momentum") mode_ = Distribution::Momentum;
+    else if (mode == "min-torque") mode_ = Distribution::MinTorque;
+    else c.failAt("force_distribution", "unknown value '" + mode + "' (none, momentum, min-torque)");
+    com_task_name_ = c.get<std::string>("com_task", "");
+    angular_gain_ = c.get<double>("angular_momentum_gain", 1.0);
+    moment_weight_ = c.get<double>("moment_weight", 1e4);
+    if (!(moment_weight_ > 0.0)) c.failAt("moment_weight", "must be positive");
+    mu_ = c.get<double>("friction", 0.0);
+    if (mu_ < 0.0) c.failAt("friction", "must be >= 0 (0: no friction pyramid)");
+    min_normal_ = c.get<double>("min_normal_force", 0.0);
+    max_mx_ = c.get<double>("max_moment_x", 0.0);
+    if (max_mx_ < 0.0) c.failAt("max_moment_x", "must be >= 0 (0: no bound)");
+    const int nc = static_cast<int>(layout_.contacts().size());
+    centre_.assign(nc, Eigen::Vector2d::Zero());
+    cop_lo_.assign(nc, Eigen::Vector2d::Constant(-1e30));
+    cop_hi_.assign(nc, Eigen::Vector2d::Constant(1e30));
+    use_cop_ = false;
+    if (c.has("contacts")) {
+      const ConfigNode contacts = c.child("contacts");
+      for (int i = 0; i < nc; ++i) {
+        const std::string& name = layout_.contacts()[i].name;
+        if (!contacts.has(name)) continue;
+        const ConfigNode k = contacts.child(name);
+        if (k.has("centre")) centre_[i] = k.vector("centre", 2);
+        if (k.has("cop_x")) {
+          const VectorX r = k.vector("cop_x", 2);
+          cop_lo_[i].x() = r[0], cop_hi_[i].x() = r[1], use_cop_ = true;
+        }
+        if (k.has("cop_y")) {
+          const VectorX r = k.vector("cop_y", 2);
+          cop_lo_[i].y() = r[0], cop_hi_[i].y() = r[1], use_cop_ = true;
+        }
+      }
+    }
+    if (mode_ == Distribution::None) return;
+    for (const ContactVariable& cv : layout_.contacts())
+      if (cv.dimension != 6)
+        throw ConfigError("solver 'tsid': force_distribution needs planar contacts; '" + cv.name + "' is a point contact");
+    if (nc == 0) throw ConfigError("solver 'tsid': force_distribution needs at least one contact");
+    mass_ = setup.model.totalMass();
+    gravity_ = setup.model.gravity;
+    if (mode_ == Distribution::MinTorque) {
+      qp_ = setup.make_qp();
+      if (!qp_) throw ConfigError("solver 'tsid': min-torque needs a QP backend");
+    }
+  }
+
+  void configureDistribution() {
+    const int nc = static_cast<int>(layout_.contacts().size());
+    nf_ = 6 * nc;
+    Amap_ = MatrixX::Zero(6, nf_);
+    Awork_ = MatrixX::Zero(6, nf_);
+    Zf_ = MatrixX::Identity(nf_, nf_);
+    C_ = MatrixX::Identity(nf_, nf_);
+    winv_ = VectorX::Ones(nf_);
+    for (int i = 0; i < nc; ++i) winv_.segment<3>(6 * i + 3).setConstant(1.0 / moment_weight_);
+    f_ = VectorX::Zero(nf_);
+    hdot_ = Vector6::Zero();
+    order_f_.assign(std::max(6, nf_), 0);
+    scratch_f_ = VectorX::Zero(nf_ + 7);
+    if (mode_ != Distribution::MinTorque) return;
+    nz_ = nf_ - 6;
+    n_in_ = 0;
+    for (int i = 0; i < nc; ++i) n_in_ += 1 + (mu_ > 0.0 ? 4 : 0) + (use_cop_ ? 4 : 0) + (max_mx_ > 0.0 ? 1 : 0);
+    D_ = MatrixX::Zero(n_in_, nf_);
+    dl_ = VectorX::Zero(n_in_);
+    du_ = VectorX::Zero(n_in_);
+    G_ = MatrixX::Zero(na_, nz_);
+    CZ_ = MatrixX::Zero(nf_, nz_);
+    tau0_ = VectorX::Zero(na_);
+    df_ = VectorX::Zero(nf_);
+    qp_problem_.resize(nz_, 0, n_in_);
+    qp_->reserve(nz_, 0, n_in_);
+    qp_result_.x = VectorX::Zero(nz_);
+    // The constant rows of the inequalities, over f = [f; m] at the centres.
+    for (int i = 0, r = 0; i < nc; ++i) {
+      const int o = 6 * i;
+      D_(r, o + 2) = 1.0, dl_[r] = min_normal_, du_[r] = kInf, ++r;  // f_z >= min
+      if (mu_ > 0.0)
+        for (int a = 0; a < 2; ++a) {  // |f_a| <= mu f_z
+          D_(r, o + a) = 1.0, D_(r, o + 2) = -mu_, dl_[r] = -kInf, du_[r] = 0.0, ++r;
+          D_(r, o + a) = 1.0, D_(r, o + 2) = mu_, dl_[r] = 0.0, du_[r] = kInf, ++r;
+        }
+      if (use_cop_) {
+        // CoP from the centre: x = -m_y / f_z, y = m_x / f_z, inside [lo, hi] - centre.
+        const Eigen::Vector2d lo = cop_lo_[i] - centre_[i], hi = cop_hi_[i] - centre_[i];
+        D_(r, o + 4) = -1.0, D_(r, o + 2) = -lo.x(), dl_[r] = 0.0, du_[r] = kInf, ++r;
+        D_(r, o + 4) = -1.0, D_(r, o + 2) = -hi.x(), dl_[r] = -kInf, du_[r] = 0.0, ++r;
+        D_(r, o + 3) = 1.0, D_(r, o + 2) = -lo.y(), dl_[r] = 0.0, du_[r] = kInf, ++r;
+        D_(r, o + 3) = 1.0, D_(r, o + 2) = -hi.y(), dl_[r] = -kInf, du_[r] = 0.0, ++r;
+      }
+      if (max_mx_ > 0.0) D_(r, o + 3) = 1.0, dl_[r] = -max_mx_, du_[r] = max_mx_, ++r;
+    }
+  }
+
+  // f_ (wrenches at the centres, local axes) from the momentum-rate reference;
+  // Zf_.rightCols(nf_ - 6): an orthonormal basis of null(A); C_: centre -> origin.
+  void distribute(const ControlContext& ctx, const Task& com_task) {
+    const auto& task = static_cast<const MotionTask&>(com_task);
+    Vector3 xdd = Vector3::Zero();
+    const std::vector<int>& axes = task.selectedAxes();
+    for (std::size_t k = 0; k < axes.size(); ++k) xdd[axes[k]] = task.vector()[k] + task.drift()[axes[k]];
+    const Vector6 h = centroidalMomentum(ctx.model, ctx.data, ctx.state.q, ctx.state.v);
+    const Vector3 com = ctx.data.com;
+    hdot_.head<3>() = mass_ * (xdd - gravity_);
+    hdot_.tail<3>() = -angular_gain_ * h.tail<3>();
+    const auto& contacts = layout_.contacts();
+    for (std::size_t i = 0; i < contacts.size(); ++i) {
+      const Transform& X = ctx.data.oMf[contacts[i].frame];
+      const Matrix3& R = X.rotation;
+      const Vector3 o(centre_[i].x(), centre_[i].y(), 0.0);
+      const Vector3 p = X.translation + R * o - com;
+      Matrix3 px;
+      px << 0, -p.z(), p.y(), p.z(), 0, -p.x(), -p.y(), p.x(), 0;
+      const int c = 6 * static_cast<int>(i);
+      Amap_.block<3, 3>(0, c) = R;
+      Amap_.block<3, 3>(0, c + 3).setZero();
+      Amap_.block<3, 3>(3, c) = px * R;
+      Amap_.block<3, 3>(3, c + 3) = R;
+      Matrix3 ox;
+      ox << 0, -o.z(), o.y(), o.z(), 0, -o.x(), -o.y(), o.x(), 0;
+      C_.block<3, 3>(c + 3, c) = ox;  // m_origin = m_centre + o x f
+    }
+    // f_p = W^-1 A^T (A W^-1 A^T)^-1 Hdot*.
+    Awork_ = Amap_ * winv_.asDiagonal();
+    Matrix6 S;
+    S.noalias() = Awork_.lazyProduct(Amap_.transpose());
+    const Eigen::LDLT<Matrix6> ldlt(S);
+    const Vector6 lambda = ldlt.solve(hdot_);
+    f_.noalias() = Amap_.transpose() * lambda;
+    f_.array() *= winv_.array();
+    if (mode_ == Distribution::MinTorque) {
+      Zf_.setIdentity();
+      Awork_ = Amap_;
+      solvers::eliminateRowSpace(Awork_.block(0, 0, 6, nf_), Zf_.block(0, 0, nf_, nf_), 1e-12, order_f_, scratch_f_);
+    }
+  }
+
+  // After the recursion (q'' fixed): z = argmin |tau0 + G z|^2 subject to the
+  // inequalities, G = T_f C Z. q'' is unchanged: A Z z = 0 leaves the total
+  // wrench, hence the floating-base rows of the equation of motion, unchanged.
+  bool minimizeTorque() {
+    tau0_.noalias() = T_ * y_;
+    tau0_ += t_;
+    const auto Z = Zf_.rightCols(nz_);
+    CZ_.noalias() = C_ * Z;
+    G_.noalias() = T_.rightCols(nw_) * CZ_;
+    QpProblem& p = qp_problem_;
+    p.H.noalias() = G_.transpose() * G_;
+    p.H.diagonal().array() += 1e-9;
+    p.g.noalias() = G_.transpose() * tau0_;
+    if (n_in_ > 0) {
+      p.A.noalias() = D_ * Z;
+      df_.head(n_in_).noalias() = D_ * f_;
+      p.l = dl_ - df_.head(n_in_);
+      p.u = du_ - df_.head(n_in_);
+    }
+    const QpStatus status = qp_->solve(p, qp_result_);
+    if (status != QpStatus::Optimal) return false;
+    df_.noalias() = Z * qp_result_.x;
+    f_ += df_;
+    y_.tail(nw_).noalias() += C_ * df_;
+    return true;
+  }
+
+ public:
+  // For tests: the last distribution (wrenches at the centres, local axes),
+  // the centroidal map A and the momentum-rate reference minus gravity.
+  const VectorX& distributedWrenches() const { return f_; }
+  const MatrixX& centroidalMap() const { return Amap_; }
+  const Vector6& momentumRateTarget() const { return hdot_; }
+
+ private:
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
   const VariableLayout& layout_;
+  Distribution mode_ = Distribution::None;
+  std::string com_task_name_;
+  int com_task_ = -1, nf_ = 0, nz_ = 0, n_in_ = 0;
+  double angular_gain_ = 1.0, moment_weight_ = 1e4, mu_ = 0.0, min_normal_ = 0.0, max_mx_ = 0.0, mass_ = 0.0;
+  bool use_cop_ = false;
+  Vector3 gravity_ = Vector3::Zero();
+  std::vector<Eigen::Vector2d> centre_, cop_lo_, cop_hi_;
+  MatrixX Amap_, Awork_, Zf_, C_, D_, G_, CZ_;
+  VectorX winv_, f_, dl_, du_, tau0_, df_, scratch_f_;
+  Vector6 hdot_ = Vector6::Zero();
+  std::vector<int> order_f_;
+  std::unique_ptr<QpBackend> qp_;
+  QpProblem qp_problem_;
+  QpResult qp_result_;
   double rank_tolerance_ = 1e-9;
   int nv_ = 0, na_ = 0, nw_ = 0, nx_ = 0, ny_ = 0, n_eq_ = 0, eom_ = -1;
   bool configured_ = false;

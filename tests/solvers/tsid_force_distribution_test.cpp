@@ -1,0 +1,183 @@
+// TSID force distribution (issue 6, H2a/H3): the momentum-based distribution
+// of Nori et al. and Arslan's torque-minimising one on humanoid32 on two feet.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <sstream>
+
+#include "hierarch/model.hpp"
+#include "hierarch/model/centroidal.hpp"
+#include "hierarch/problem/controller.hpp"
+#include "support/test_models.hpp"
+
+namespace hierarch {
+namespace {
+
+std::string yaml(const std::string& distribution, const std::string& extra = "", const std::string& contacts = "") {
+  std::ostringstream y;
+  y << "robot: {urdf: " << test::projectModel("humanoid32") << ", base: floating}\n"
+    << "control_period: 0.001\n"
+    << "initial_state: {base_pose: [0, 0, 0.62, 0, 0, 0, 1]}\n"
+    << "tasks:\n"
+    << "  - {name: com, type: com, kp: 30, kd: 12}\n"
+    << "  - {name: posture, type: posture, kp: 10, kd: 6}\n"
+    << "constraints:\n"
+    << "  - {name: dynamics, type: equation-of-motion}\n"
+    << "  - {name: left_foot, type: contact, frame: l_sole, contact_type: planar}\n"
+    << "  - {name: right_foot, type: contact, frame: r_sole, contact_type: planar}\n"
+    << "solver: {type: tsid, levels: [[com], [posture]], force_distribution: " << distribution
+    << ", angular_momentum_gain: 2" << extra;
+  if (!contacts.empty()) y << ", contacts: " << contacts;
+  y << "}\nqp: {type: active-set}\n";
+  return y.str();
+}
+
+std::unique_ptr<Controller> make(const std::string& text) {
+  return Controller::fromConfig(ConfigNode::loadString(text, "distribution.yaml"));
+}
+
+RobotState randomState(const Controller& c, std::mt19937& gen, double spread) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  RobotState s = c.initialState();
+  const Model& model = c.model();
+  for (int k = 7; k < model.nq; ++k)
+    s.q[k] = std::clamp(s.q[k] + spread * u(gen), model.lower_position[k], model.upper_position[k]);
+  for (int k = 0; k < model.nv; ++k) s.v[k] = spread * u(gen);
+  return s;
+}
+
+struct Wrenches {
+  Matrix6X A;  // the map from the layout's wrenches (contact origins, local axes) to the total at the CoM
+  Vector6 total;
+};
+
+Wrenches totalWrench(const Controller& c, const RobotState& s, const VectorX& w) {
+  const Model& model = c.model();
+  Data data(model);
+  computeControlQuantities(model, data, s);
+  centroidalMomentumMatrix(model, data, s.q);
+  Wrenches out;
+  out.A = Matrix6X::Zero(6, w.size());
+  for (const ContactVariable& cv : c.layout().contacts()) {
+    const Transform& X = data.oMf[cv.frame];
+    const Vector3 p = X.translation - data.com;
+    Matrix3 px;
+    px << 0, -p.z(), p.y(), p.z(), 0, -p.x(), -p.y(), p.x(), 0;
+    const int o = cv.offset - c.layout().wrenchOffset();
+    out.A.block<3, 3>(0, o) = X.rotation;
+    out.A.block<3, 3>(3, o) = px * X.rotation;
+    out.A.block<3, 3>(3, o + 3) = X.rotation;
+  }
+  out.total = out.A * w;
+  return out;
+}
+
+// A f + [m g; 0] = [m xdd*; -K_w L] with xdd* the CoM task's PD acceleration,
+// and the accelerations realise that momentum rate (A_G qdd + A_G_dot v).
+TEST(TsidForceDistribution, MomentumRateIsMetExactly) {
+  auto c = make(yaml("momentum"));
+  std::mt19937 gen(11);
+  const double mass = c->model().totalMass();
+  for (int trial = 0; trial < 20; ++trial) {
+    const RobotState s = randomState(*c, gen, 0.2);
+    const Command& cmd = c->update(s, 0.0);
+    ASSERT_EQ(cmd.status, SolveStatus::Optimal) << cmd.message;
+    const auto& com = static_cast<const MotionTask&>(c->task("com"));
+    const Vector3 xdd = com.vector() + com.drift();
+    Data data(c->model());
+    computeControlQuantities(c->model(), data, s);
+    const Vector6 h = centroidalMomentum(c->model(), data, s.q, s.v);
+    Vector6 target;
+    target << mass * (xdd - c->model().gravity), -2.0 * h.tail<3>();
+    const Wrenches w = totalWrench(*c, s, cmd.wrenches);
+    EXPECT_LT((w.total - target).norm(), 1e-9 * (1.0 + target.norm())) << "trial " << trial;
+    // The realised momentum rate from qdd matches the wrenches (gravity added).
+    const Matrix6X& Ag = centroidalMomentumMatrix(c->model(), data, s.q);
+    Vector6 hdot = Ag * cmd.qdd + centroidalMomentumDrift(c->model(), data, s.q, s.v);
+    Vector6 expected = w.total;
+    expected.head<3>() += mass * c->model().gravity;
+    EXPECT_LT((hdot - expected).norm(), 1e-6 * (1.0 + expected.norm())) << "trial " << trial;
+  }
+}
+
+// At rest with the CoM target at the CoM and the centres on a line through
+// the CoM's ground projection, moment-free wrenches exist: the CoPs sit at the
+// centres (to O(1/moment_weight)).
+TEST(TsidForceDistribution, CopAtTheCentresWhenPossible) {
+  auto probe = make(yaml("momentum"));
+  Data data(probe->model());
+  const RobotState s = probe->initialState();
+  computeControlQuantities(probe->model(), data, s);
+  centroidalMomentumMatrix(probe->model(), data, s.q);
+  const double dx = data.com.x() - data.oMf[probe->model().frameIndex("l_sole")].translation.x();
+  for (const double y_off : {0.0, 0.01}) {
+    std::ostringstream contacts;
+    contacts << "{left_foot: {centre: [" << dx << ", " << y_off << "]}, right_foot: {centre: [" << dx << ", " << -y_off
+             << "]}}";
+    auto c = make(yaml("momentum", ", moment_weight: 1.0e6", contacts.str()));
+    const Command& cmd = c->update(s, 0.0);
+    ASSERT_EQ(cmd.status, SolveStatus::Optimal) << cmd.message;
+    for (int foot = 0; foot < 2; ++foot) {
+      const auto w = cmd.wrenches.segment<6>(6 * foot);
+      const double cop_x = -w[4] / w[2], cop_y = w[3] / w[2];
+      EXPECT_GT(w[2], 100.0);
+      EXPECT_NEAR(cop_x, dx, 1e-5) << "foot " << foot;
+      EXPECT_NEAR(cop_y, foot == 0 ? y_off : -y_off, 1e-5) << "foot " << foot;
+    }
+  }
+}
+
+// Arslan: the torque-minimising null-space term gives |tau| no larger than
+// f_0 = 0, with the same total wrench and the same accelerations.
+TEST(TsidForceDistribution, MinTorqueNeverIncreasesTheTorqueNorm) {
+  auto momentum = make(yaml("momentum"));
+  auto min_torque = make(yaml("min-torque"));
+  std::mt19937 gen(5);
+  double mean_ratio = 0.0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const RobotState s = randomState(*momentum, gen, 0.2);
+    const Command a = momentum->update(s, 0.0);
+    const Command& b = min_torque->update(s, 0.0);
+    ASSERT_EQ(a.status, SolveStatus::Optimal) << a.message;
+    ASSERT_EQ(b.status, SolveStatus::Optimal) << b.message;
+    EXPECT_LE(b.tau.norm(), a.tau.norm() + 1e-9) << "trial " << trial;
+    EXPECT_LT((b.qdd - a.qdd).norm(), 1e-7 * (1.0 + a.qdd.norm())) << "trial " << trial;
+    const Vector6 ta = totalWrench(*momentum, s, a.wrenches).total, tb = totalWrench(*momentum, s, b.wrenches).total;
+    EXPECT_LT((ta - tb).norm(), 1e-7 * (1.0 + ta.norm())) << "trial " << trial;
+    mean_ratio += b.tau.norm() / a.tau.norm() / 20;
+  }
+  EXPECT_LT(mean_ratio, 0.99);  // and strictly lower on average
+}
+
+// The constrained QP holds |M_x| <= 4, the friction pyramids, f_z >= 0 and the
+// CoPs inside the soles.
+TEST(TsidForceDistribution, MinTorqueBoundsAreHeld) {
+  const std::string box = "{cop_x: [-0.07, 0.07], cop_y: [-0.03, 0.03]}";
+  auto c = make(yaml("min-torque", ", friction: 1.0, max_moment_x: 4", "{left_foot: " + box + ", right_foot: " + box + "}"));
+  std::mt19937 gen(3);
+  int solved = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const RobotState s = randomState(*c, gen, 0.05);
+    const Command& cmd = c->update(s, 0.0);
+    if (cmd.status != SolveStatus::Optimal) continue;
+    ++solved;
+    for (int foot = 0; foot < 2; ++foot) {
+      const auto w = cmd.wrenches.segment<6>(6 * foot);
+      EXPECT_LE(std::abs(w[3]), 4.0 + 1e-6);
+      EXPECT_GE(w[2], -1e-6);
+      EXPECT_LE(std::abs(w[0]), w[2] + 1e-6);
+      EXPECT_LE(std::abs(w[1]), w[2] + 1e-6);
+      EXPECT_LE(std::abs(-w[4]), 0.07 * w[2] + 1e-6);
+      EXPECT_LE(std::abs(w[3]), 0.03 * w[2] + 1e-6);
+    }
+  }
+  EXPECT_GE(solved, 25);
+}
+
+TEST(TsidForceDistribution, ConfigurationErrors) {
+  EXPECT_THROW(make(yaml("magic")), ConfigError);
+  EXPECT_THROW(make(yaml("momentum", ", com_task: posture")), ConfigError);
+}
+
+}  // namespace
+}  // namespace hierarch
