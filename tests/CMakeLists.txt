@@ -85,6 +85,10 @@ target_compile_definitions(hierarchy_solvers_test PRIVATE HIERARCH_CLI="$<TARGET
   HIERARCH_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/sandbox/configs")
 add_dependencies(hierarchy_solvers_test hierarch_cli hierarch_plugin_tasks hierarch_plugin_constraints
   hierarch_plugin_solver_weighted hierarch_plugin_solver_hqp hierarch_plugin_solver_tsid hierarch_plugin_qp_ipopt)
+# TSID force distribution (issue 6: momentum, min-torque).
+hierarch_test(tsid_force_distribution_test solvers/tsid_force_distribution_test.cpp)
+add_dependencies(tsid_force_distribution_test hierarch_plugin_tasks hierarch_plugin_constraints
+  hierarch_plugin_solver_tsid)
 hierarch_allocation_test(solver_no_allocation_test solvers/solver_no_allocation_test.cpp)
 target_compile_definitions(solver_no_allocation_test PRIVATE HIERARCH_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/sandbox/configs")
 add_dependencies(solver_no_allocation_test hierarch_plugin_tasks hierarch_plugin_constraints
@@ -103,12 +107,14 @@ add_dependencies(ghc_no_allocation_test hierarch_plugin_tasks hierarch_plugin_co
 target_compile_definitions(ghc_no_allocation_test PRIVATE HIERARCH_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/sandbox/configs")
 
 # Bullet sandbox (issue 5): scenario parsing, the spring table, a short K1 run.
-foreach(sandbox_test scenario_parsing_test spring_table_test k1_run_test kuka_scenarios_test)
+foreach(sandbox_test scenario_parsing_test spring_table_test k1_run_test kuka_scenarios_test balance_scenarios_test)
   hierarch_test(${sandbox_test} sandbox/${sandbox_test}.cpp)
   target_compile_definitions(${sandbox_test} PRIVATE HIERARCH_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/sandbox/scenarios")
   add_dependencies(${sandbox_test} hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_ghc
-                   hierarch_plugin_solver_hqp hierarch_plugin_solver_weighted)
+                   hierarch_plugin_solver_hqp hierarch_plugin_solver_weighted hierarch_plugin_solver_tsid)
 endforeach()
+# H2a: CoM rms error bound (m), measured in docs/results.md (H2 / H3).
+target_compile_definitions(balance_scenarios_test PRIVATE COM_RMS_BOUND=0.01)
 
 # Estimation from F/T sensors (sensor joints, sub-trees, contact wrenches) and CoP / FRI.
 hierarch_test(sensor_joints_test estimation/sensor_joints_test.cpp)

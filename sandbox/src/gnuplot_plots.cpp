@@ -107,6 +107,18 @@ PlotResult drawPlots(const PlotRequest& r) {
     gp << "set title 'integrated |jerk|'\nset ylabel 'rad/s^2'\nplot " << data << " using 1:" << r.jerk_integral + 1
        << " with lines title 'int sum |dddq| dt'\n";
   }
+  // 8. Balancing: CoM, torque norm, feet.
+  if (r.com_y >= 0) {
+    output("com.png");
+    gp << "set title 'CoM y'\nset ylabel 'm'\nplot " << data << " using 1:" << r.com_ref_y + 1
+       << " with lines dt 2 title 'reference', " << data << " using 1:" << r.com_y + 1 << " with lines title 'CoM'\n";
+    output("torque_norm.png");
+    gp << "set title 'torque norm'\nset ylabel 'N m'\nplot " << series(data, log, {r.tau_norm}) << "\n";
+    output("feet.png");
+    gp << "set multiplot layout 2,1 title 'feet'\nset ylabel 'CoP y, sole frame (m)'\nset xlabel ''\nplot "
+       << series(data, log, r.cop_y) << "\nset ylabel 'M_x (N m)'\nset xlabel 'time (s)'\nplot "
+       << series(data, log, r.moment_x) << "\nunset multiplot\n";
+  }
   gp << "unset output\n";
   const std::string script = (dir / "plots.gp").string();
   std::ofstream(script) << gp.str();

@@ -88,6 +88,15 @@ std::string metricsJson(const RunMetrics& m) {
   w.key("max_torque_violation").value(m.max_torque_violation);
   w.key("integrated_jerk_total").value(m.integrated_jerk_total);
   w.key("contact_force_rms_error").value(m.contact_force_rms_error);
+  if (m.has_feet) {
+    w.key("com_rms_error").value(m.com_rms_error);
+    w.key("min_cop_margin").value(m.min_cop_margin);
+    w.key("max_foot_slip").value(m.max_foot_slip);
+    w.key("fell").value(m.fell);
+    w.key("mean_torque_norm").value(m.mean_torque_norm);
+    w.key("max_torque_norm").value(m.max_torque_norm);
+    w.key("max_abs_foot_moment_x").value(m.max_abs_foot_moment_x);
+  }
   w.key("phases").beginArray();
   for (const PhaseMetrics& p : m.phases) {
     w.beginObject();

@@ -287,10 +287,12 @@ void ScenarioDirector::apply(const Pending& p, double t) {
                           trajectories_.end());
       Trajectory tr;
       tr.task = e.task;
-      tr.path = LemniscateTrajectory{e.center, e.amplitude, e.period, t};
+      Vector3 center = e.center;
+      if (!e.has_center) center = controller_.task(e.task).target();
+      tr.path = LemniscateTrajectory{center, e.amplitude, e.period, t, e.sinusoid};
       trajectories_.push_back(tr);
       resolveTrajectories();
-      log(t, "trajectory lemniscate " + e.task + where);
+      log(t, std::string("trajectory ") + (e.sinusoid ? "sinusoid " : "lemniscate ") + e.task + where);
       break;
     }
     case ScenarioEvent::Kind::Transition: {

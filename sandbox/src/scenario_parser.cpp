@@ -68,8 +68,11 @@ ScenarioEvent parseEvent(const ConfigNode& node, bool in_state) {
     e.kind = ScenarioEvent::Kind::Trajectory;
     e.task = body.get<std::string>("task");
     const std::string type = body.get<std::string>("type", "lemniscate");
-    if (type != "lemniscate") body.failAt("type", "unknown trajectory type '" + type + "'; known: lemniscate");
-    e.center = body.vector("center", 3);
+    if (type != "lemniscate" && type != "sinusoid")
+      body.failAt("type", "unknown trajectory type '" + type + "'; known: lemniscate, sinusoid");
+    e.sinusoid = type == "sinusoid";
+    e.has_center = !e.sinusoid || body.has("center");
+    if (e.has_center) e.center = body.vector("center", 3);
     e.amplitude = body.vector("amplitude", 3);
     e.period = positive(body, "period", 1.0, false);
   } else if (kind == "transition") {
@@ -270,6 +273,18 @@ Scenario parseScenario(const ConfigNode& root) {
     s.obstacle_frame = o.frame;
     s.obstacle_object = o.object;
   }
+  for (const ConfigNode& f : root.sequence("feet", "foot")) {
+    if (!f.isMap()) f.fail("a foot must be a map {frame, size: [x, y]}");
+    FootSpec foot;
+    foot.node = f;
+    foot.frame = f.get<std::string>("frame");
+    const VectorX size = f.vector("size", 2);
+    if (!(size[0] > 0.0 && size[1] > 0.0)) f.failAt("size", "must be positive");
+    foot.size_x = size[0], foot.size_y = size[1];
+    f.checkNoUnknownKeys();
+    s.feet.push_back(foot);
+  }
+  s.com_task = root.get<std::string>("com_task", "com");
   s.tracked_frame = root.get<std::string>("ee_frame", "");
   root.checkNoUnknownKeys();
   return s;

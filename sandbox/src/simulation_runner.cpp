@@ -7,6 +7,8 @@
 #include <limits>
 
 #include "hierarch/config/closest_name.hpp"
+#include "hierarch/model/center_of_mass.hpp"
+#include "hierarch/model/kinematics.hpp"
 #include "hierarch/problem/controller.hpp"
 #include "hierarch/sandbox/gnuplot_plots.hpp"
 #include "hierarch/sandbox/scenario_director.hpp"
@@ -194,6 +196,41 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
   const VectorX velocity_bound =
       jointBounds(model, model.velocity_limit, constraintOfType(scenario.controller, "joint-velocity-limits"));
 
+  // Balancing: per foot its frame, Bullet link, contact variable and columns.
+  struct FootColumns {
+    int frame = -1, link = -2, wrench = -1;
+    double half_x = 0.0, half_y = 0.0;
+    int cop_x = -1, cop_y = -1, fz = -1, mx = -1, margin = -1;
+    Vector3 initial = Vector3::Zero();
+  };
+  std::vector<FootColumns> feet;
+  int com_y_col = -1, com_ref_y_col = -1, tau_norm_col = -1, com_task = -1;
+  for (const FootSpec& f : scenario.feet) {
+    FootColumns fc;
+    fc.frame = model.frameIndex(f.frame);
+    if (fc.frame < 0) f.node.failAt("frame", "unknown robot frame '" + f.frame + "'");
+    fc.link = frame_link(f.node, f.frame);
+    for (const ContactVariable& cv : controller->layout().contacts())
+      if (cv.frame == fc.frame && cv.dimension == 6) fc.wrench = cv.offset - controller->layout().wrenchOffset();
+    fc.half_x = f.size_x / 2, fc.half_y = f.size_y / 2;
+    fc.cop_x = log.addColumn("cop_x_" + f.frame);
+    fc.cop_y = log.addColumn("cop_y_" + f.frame);
+    fc.fz = log.addColumn("fz_" + f.frame);
+    fc.mx = log.addColumn("mx_" + f.frame);
+    fc.margin = log.addColumn("cop_margin_" + f.frame);
+    feet.push_back(fc);
+  }
+  Data kin(model);
+  if (!feet.empty()) {
+    com_task = controller->taskIndex(scenario.com_task);
+    if (com_task < 0 || controller->task(com_task).fullDimension() != 3)
+      scenario.root.failAt("com_task", "no 3-D CoM task '" + scenario.com_task + "'");
+    com_y_col = log.addColumn("com_y");
+    com_ref_y_col = log.addColumn("com_ref_y");
+    tau_norm_col = log.addColumn("tau_norm");
+  }
+  double com_sq = 0.0, tau_sum = 0.0, base_z0 = 0.0, base_z_min = 0.0;
+
   const int steps = static_cast<int>(std::llround(scenario.duration / dt));
   log.reserve(steps);
 
@@ -253,6 +290,37 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
     row[iterations_col] = cmd.iterations;
     row[step_col] = us;
     row[status_col] = cmd.status == SolveStatus::Optimal ? 1.0 : 0.0;
+    if (!feet.empty()) {
+      forwardKinematics(model, kin, state.q);
+      const Vector3& com = centerOfMass(model, kin, state.q);
+      const VectorX& e = controller->task(com_task).error();
+      const double tn = cmd.tau.norm();
+      row[com_y_col] = com.y();
+      row[com_ref_y_col] = com.y() + e[1];
+      row[tau_norm_col] = tn;
+      com_sq += e.squaredNorm();
+      tau_sum += tn;
+      RunMetrics& m = result.metrics;
+      m.max_torque_norm = std::max(m.max_torque_norm, tn);
+      if (k == 0) base_z0 = base_z_min = state.q[2], m.min_cop_margin = std::numeric_limits<double>::infinity();
+      base_z_min = std::min(base_z_min, state.q[2]);
+      for (FootColumns& f : feet) {
+        const Transform& X = kin.oMf[f.frame];
+        if (k == 0) f.initial = X.translation;
+        m.max_foot_slip = std::max(m.max_foot_slip, (X.translation - f.initial).head<2>().norm());
+        Vector3 cop = X.translation;
+        const double fn = world.linkCenterOfPressure(f.link, cop);
+        const Vector3 local = X.rotation.transpose() * (cop - X.translation);
+        const double margin = std::min(f.half_x - std::abs(local.x()), f.half_y - std::abs(local.y()));
+        row[f.cop_x] = fn > 0.0 ? local.x() : std::numeric_limits<double>::quiet_NaN();
+        row[f.cop_y] = fn > 0.0 ? local.y() : std::numeric_limits<double>::quiet_NaN();
+        row[f.margin] = fn > 0.0 ? margin : std::numeric_limits<double>::quiet_NaN();
+        if (fn > 0.0) m.min_cop_margin = std::min(m.min_cop_margin, margin);
+        row[f.fz] = f.wrench >= 0 ? cmd.wrenches[f.wrench + 2] : 0.0;
+        row[f.mx] = f.wrench >= 0 ? cmd.wrenches[f.wrench + 3] : 0.0;
+        if (f.wrench >= 0) m.max_abs_foot_moment_x = std::max(m.max_abs_foot_moment_x, std::abs(cmd.wrenches[f.wrench + 3]));
+      }
+    }
     if (options.progress && (k % progress_every == 0)) options.progress(t, scenario.duration);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -268,6 +336,13 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
   m.mean_step_time_us = steps > 0 ? step_sum / steps : 0.0;
   m.max_step_time_us = step_max;
   computeRunMetrics(log, mc, director.phases(), dt, m);
+  if (!feet.empty()) {
+    m.has_feet = true;
+    m.com_rms_error = steps > 0 ? std::sqrt(com_sq / steps) : 0.0;
+    m.mean_torque_norm = steps > 0 ? tau_sum / steps : 0.0;
+    m.fell = base_z0 - base_z_min > 0.2;
+    if (std::isinf(m.min_cop_margin)) m.min_cop_margin = std::numeric_limits<double>::quiet_NaN();
+  }
 
   result.out_dir = options.out_dir.empty() ? (std::filesystem::path("sandbox-out") / scenario.name).string() : options.out_dir;
   std::filesystem::create_directories(result.out_dir);
@@ -310,6 +385,8 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
     plot.contact_force = mc.contact_force;
     plot.force_reference = mc.force_reference;
     plot.jerk_integral = mc.jerk_integral;
+    plot.com_y = com_y_col, plot.com_ref_y = com_ref_y_col, plot.tau_norm = tau_norm_col;
+    for (const FootColumns& f : feet) plot.cop_y.push_back(f.cop_y), plot.moment_x.push_back(f.mx);
     const PlotResult plots = drawPlots(plot);
     result.plots = plots.files;
     result.plot_warning = plots.warning;

@@ -152,6 +152,29 @@ double SimulationWorld::normalContactForce(int robot_link, int object) const {
   return total;
 }
 
+double SimulationWorld::linkCenterOfPressure(int robot_link, Vector3& cop) const {
+  double total = 0.0;
+  Vector3 moment = Vector3::Zero();
+  for (int m = 0; m < dispatcher_->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher_->getManifoldByIndexInternal(m);
+    const auto* a = btMultiBodyLinkCollider::upcast(manifold->getBody0());
+    const auto* b = btMultiBodyLinkCollider::upcast(manifold->getBody1());
+    const bool on_a = a && a->m_multiBody == robot_.multibody.get() && a->m_link == robot_link;
+    const bool on_b = b && b->m_multiBody == robot_.multibody.get() && b->m_link == robot_link;
+    if (!on_a && !on_b) continue;
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      const btManifoldPoint& pt = manifold->getContactPoint(p);
+      if (pt.getDistance() > manifold->getContactProcessingThreshold()) continue;
+      const double f = pt.getAppliedImpulse() / options_.period;
+      const btVector3& x = on_a ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB();
+      total += f;
+      moment += f * Vector3(x.x(), x.y(), x.z());
+    }
+  }
+  if (total > 0.0) cop = moment / total;
+  return total;
+}
+
 int SimulationWorld::robotContactPoints() const {
   int count = 0;
   for (int m = 0; m < dispatcher_->getNumManifolds(); ++m) {

@@ -23,6 +23,9 @@ struct PlotRequest {
   int contact_force = -1;
   double force_reference = 0.0;
   int jerk_integral = -1;
+  // Balancing: CoM (y) against its reference, |tau|, per foot CoP y and M_x.
+  int com_y = -1, com_ref_y = -1, tau_norm = -1;
+  std::vector<int> cop_y, moment_x;
 };
 
 struct PlotResult {

@@ -27,6 +27,14 @@ struct RunMetrics {
   double integrated_jerk_total = 0.0;
   double contact_force_rms_error = 0.0;  ///< NaN (null) without a force reference
   std::vector<PhaseMetrics> phases;
+  // Balancing (scenarios with `feet:`; the keys are written only then).
+  bool has_feet = false;
+  double com_rms_error = 0.0;          ///< rms of |CoM task error| (m)
+  double min_cop_margin = 0.0;         ///< min over time and feet of the Bullet CoP's distance to the sole border (m)
+  double max_foot_slip = 0.0;          ///< max horizontal displacement of a sole from its initial pose (m)
+  bool fell = false;                   ///< the base dropped by more than 0.2 m
+  double mean_torque_norm = 0.0, max_torque_norm = 0.0;  ///< |tau| (N m)
+  double max_abs_foot_moment_x = 0.0;  ///< max |M_x| of the controller's sole wrenches (N m)
 };
 
 /// What the metrics read from the log: the column indices and the bounds.

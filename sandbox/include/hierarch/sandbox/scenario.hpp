@@ -26,6 +26,8 @@ struct ScenarioEvent {
   // trajectory (lemniscate)
   Vector3 center = Vector3::Zero(), amplitude = Vector3::Zero();
   double period = 1.0;
+  bool sinusoid = false;    ///< trajectory type sinusoid
+  bool has_center = true;   ///< sinusoid without `center`: the task's target at the event
   // transition / hierarchy / insert / delete
   std::string task_j;
   double to = 0.0;
@@ -56,6 +58,14 @@ struct ScenarioState {
   ConfigNode node;
 };
 
+/// A foot of a balancing scenario: its sole frame (z out of the sole, the
+/// rectangle centred on the frame origin) and the rectangle's size [x, y].
+struct FootSpec {
+  std::string frame;
+  double size_x = 0.0, size_y = 0.0;
+  ConfigNode node;
+};
+
 struct Scenario {
   std::string file;
   std::string name;           ///< `name:` or the file's stem
@@ -72,6 +82,8 @@ struct Scenario {
   bool has_obstacle = false;            ///< `obstacle: {frame, object}` (a plane of the scene)
   std::string obstacle_frame, obstacle_object;
   ConfigNode obstacle_node;
+  std::vector<FootSpec> feet;           ///< `feet:` (balancing metrics when not empty)
+  std::string com_task = "com";         ///< `com_task:` the CoM task of the balancing metrics
   std::string tracked_frame;            ///< `ee_frame:` for the path plot ("" = first cartesian task's frame)
   ConfigNode root;
 };

@@ -66,6 +66,9 @@ class SimulationWorld {
   /// the dispatcher's persistent manifolds of the last step.
   static constexpr int kAllLinks = -100;
   double normalContactForce(int robot_link, int object) const;
+  /// Total normal contact force on a robot link (all objects) and the centre
+  /// of pressure of its contact points (world; unchanged when the force is 0).
+  double linkCenterOfPressure(int robot_link, Vector3& cop) const;
   /// Contact points (within the processing threshold) that involve the robot.
   int robotContactPoints() const;
   /// Signed distance of a point to a plane object (positive on its normal's side).

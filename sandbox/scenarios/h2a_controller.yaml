@@ -1,0 +1,45 @@
+# Controller of scenario H2a (h2a_com_sinusoid.yaml) and, with another
+# force_distribution, of H3 (h3_min_torque_*.yaml): humanoid32 standing on
+# both feet, balancing by force regulation (Nori et al.): the TSID solver fixes
+# the two sole wrenches from a centroidal-momentum-rate reference
+#   Hdot* = [m xdd_c*; -K_w L],  xdd_c* = the CoM task's PD acceleration,
+# then resolves the posture in the null space of the contacts and of those
+# wrenches. The wrenches are expressed at the sole centres (the centre of the
+# 0.14 x 0.06 m rectangles, the middle of the segment of largest-inscribed-
+# circle centres) = the l_sole / r_sole origins.
+robot:
+  urdf: ../models/humanoid32.urdf
+  base: floating
+control_period: 0.001
+
+initial_state:
+  base_pose: [0, 0, 0.62, 0, 0, 0, 1]     # soles on the ground plane z = 0
+
+tasks:
+  - name: com
+    type: com                  # 3-D, target: the initial CoM (hold)
+    kp: 40
+    kd: 13
+  - name: posture
+    type: posture              # the initial (zero) configuration
+    kp: 20
+    kd: 9
+
+constraints:
+  - name: dynamics
+    type: equation-of-motion
+  - name: left_foot
+    type: contact
+    frame: l_sole
+    contact_type: planar
+  - name: right_foot
+    type: contact
+    frame: r_sole
+    contact_type: planar
+
+solver:
+  type: tsid
+  levels: [[com], [posture]]
+  force_distribution: momentum
+  angular_momentum_gain: 2.0
+  moment_weight: 1.0e4

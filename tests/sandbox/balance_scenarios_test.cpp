@@ -1,0 +1,64 @@
+// The balancing scenarios of issue 6 (H2a, H3) in closed loop against Bullet,
+// shortened: humanoid32 on both feet under the TSID force distribution.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "hierarch/sandbox/lemniscate_trajectory.hpp"
+#include "hierarch/sandbox/simulation_runner.hpp"
+
+namespace {
+
+using hierarch::Vector3;
+using hierarch::sandbox::RunResult;
+
+RunResult run(const std::string& scenario, double duration) {
+  hierarch::sandbox::RunOptions options;
+  options.plots = false;
+  options.duration = duration;
+  options.out_dir = (std::filesystem::temp_directory_path() / ("hierarch_" + scenario)).string();
+  return hierarch::sandbox::runScenario(std::string(HIERARCH_SCENARIOS_DIR) + "/" + scenario + ".yaml", options);
+}
+
+// The sinusoid trajectory: position, velocity and acceleration consistent.
+TEST(SinusoidTrajectory, DerivativesMatchFiniteDifferences) {
+  hierarch::sandbox::LemniscateTrajectory tr{Vector3(0.1, 0.2, 0.3), Vector3(0, 0.05, 0.01), 6.0, 0.5, true};
+  Vector3 p, v, a, pp, vp, ap, pm, vm, am;
+  const double h = 1e-5;
+  for (const double t : {0.5, 1.3, 2.7, 5.0}) {
+    tr.evaluate(t, p, v, a);
+    tr.evaluate(t + h, pp, vp, ap);
+    tr.evaluate(t - h, pm, vm, am);
+    EXPECT_LT(((pp - pm) / (2 * h) - v).norm(), 1e-8);
+    EXPECT_LT(((vp - vm) / (2 * h) - a).norm(), 1e-8);
+    EXPECT_NEAR(p.y(), 0.2 + 0.05 * std::sin(2 * M_PI * (t - 0.5) / 6.0), 1e-12);
+    EXPECT_DOUBLE_EQ(p.x(), 0.1);
+  }
+}
+
+TEST(BalanceH2a, StandsTracksTheCoMAndKeepsTheFeet) {
+  const RunResult r = run("h2a_com_sinusoid", 4.0);
+  const auto& m = r.metrics;
+  EXPECT_EQ(r.failed_steps, 0) << r.first_failure;
+  EXPECT_FALSE(m.fell);
+  EXPECT_LE(m.max_foot_slip, 1e-3);
+  EXPECT_LT(m.com_rms_error, COM_RMS_BOUND);
+  EXPECT_GT(m.min_cop_margin, 0.0);
+}
+
+TEST(BalanceH3, MinTorqueLowersTheTorqueAndHoldsTheMomentBound) {
+  const double T = 3.5;
+  const RunResult f0 = run("h3_min_torque_f0", T);
+  const RunResult qp = run("h3_min_torque_min_torque", T);
+  const RunResult bounded = run("h3_min_torque_min_torque_bounded", T);
+  for (const RunResult* r : {&f0, &qp, &bounded}) {
+    EXPECT_EQ(r->failed_steps, 0) << r->metrics.scenario << ": " << r->first_failure;
+    EXPECT_FALSE(r->metrics.fell) << r->metrics.scenario;
+  }
+  EXPECT_LT(qp.metrics.mean_torque_norm, f0.metrics.mean_torque_norm);
+  EXPECT_LT(bounded.metrics.mean_torque_norm, f0.metrics.mean_torque_norm);
+  EXPECT_LE(bounded.metrics.max_abs_foot_moment_x, 4.0 + 1e-6);
+}
+
+}  // namespace
