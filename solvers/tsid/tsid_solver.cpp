@@ -302,6 +302,7 @@ class TsidSolver final : public HierarchySolver {
     D_ = MatrixX::Zero(n_in_, nf_);
     dl_ = VectorX::Zero(n_in_);
     du_ = VectorX::Zero(n_in_);
+    dd_ = VectorX::Zero(n_in_);
     G_ = MatrixX::Zero(na_, nz_);
     CZ_ = MatrixX::Zero(nf_, nz_);
     tau0_ = VectorX::Zero(na_);
@@ -388,9 +389,9 @@ class TsidSolver final : public HierarchySolver {
     p.g.noalias() = G_.transpose() * tau0_;
     if (n_in_ > 0) {
       p.A.noalias() = D_ * Z;
-      df_.head(n_in_).noalias() = D_ * f_;
-      p.l = dl_ - df_.head(n_in_);
-      p.u = du_ - df_.head(n_in_);
+      dd_.noalias() = D_ * f_;
+      p.l = dl_ - dd_;
+      p.u = du_ - dd_;
     }
     const QpStatus status = qp_->solve(p, qp_result_);
     if (status != QpStatus::Optimal) return false;
@@ -418,7 +419,7 @@ class TsidSolver final : public HierarchySolver {
   Vector3 gravity_ = Vector3::Zero();
   std::vector<Eigen::Vector2d> centre_, cop_lo_, cop_hi_;
   MatrixX Amap_, Awork_, Zf_, C_, D_, G_, CZ_;
-  VectorX winv_, f_, dl_, du_, tau0_, df_, scratch_f_;
+  VectorX winv_, f_, dl_, du_, dd_, tau0_, df_, scratch_f_;
   Vector6 hdot_ = Vector6::Zero();
   std::vector<int> order_f_;
   std::unique_ptr<QpBackend> qp_;
