@@ -114,7 +114,7 @@ foreach(sandbox_test scenario_parsing_test spring_table_test k1_run_test kuka_sc
                    hierarch_plugin_solver_hqp hierarch_plugin_solver_weighted hierarch_plugin_solver_tsid)
 endforeach()
 # H2a: CoM rms error bound (m), measured in docs/results.md (H2 / H3).
-target_compile_definitions(balance_scenarios_test PRIVATE COM_RMS_BOUND=0.01)
+target_compile_definitions(balance_scenarios_test PRIVATE COM_RMS_BOUND=1e-3)  # measured 1.3e-4 m (H2a)
 
 # Estimation from F/T sensors (sensor joints, sub-trees, contact wrenches) and CoP / FRI.
 hierarch_test(sensor_joints_test estimation/sensor_joints_test.cpp)

@@ -56,6 +56,11 @@ BulletLinkColliders attachLinkColliders(BulletMultiBody& bullet, const std::stri
 
   BulletLinkColliders out;
   btMultiBody& mb = *bullet.multibody;
+  // The robot's links collide with the scene, not with one another: the
+  // models' collision primitives are coarse and overlap between non-adjacent
+  // links (hip and thigh boxes, shank and foot), which Bullet would resolve as
+  // violent self-contacts at the first step.
+  mb.setHasSelfCollision(false);
   for (int l = -1; l < mb.getNumLinks(); ++l) {
     const std::string& name = l < 0 ? bullet.base_link : bullet.link_names[l];
     const urdf::LinkConstSharedPtr link = urdf->getLink(name);

@@ -58,7 +58,7 @@ ScenarioDirector::ScenarioDirector(const Scenario& scenario, Controller& control
       ResolvedTransition x;
       if (tr.on_contact) {
         const ConfigNode c = tr.node.child("on_contact", tr.node.context() + ": on_contact");
-        x.link = world.robotLink(tr.contact.frame);
+        x.link = world.robotContactLink(tr.contact.frame);
         if (x.link < -1) c.failAt("frame", "unknown robot frame '" + tr.contact.frame + "'");
         x.object = world.objectIndex(tr.contact.object);
         if (x.object < 0) c.failAt("object", "unknown scene object '" + tr.contact.object + "'");

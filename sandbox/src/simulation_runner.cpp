@@ -106,6 +106,11 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
     if (link < -1) node.failAt("frame", "unknown robot frame '" + frame + "'");
     return link;
   };
+  auto contact_link = [&](const ConfigNode& node, const std::string& frame) {
+    const int link = world.robotContactLink(frame);
+    if (link < -1) node.failAt("frame", "unknown robot frame '" + frame + "'");
+    return link;
+  };
   auto object_index = [&](const ConfigNode& node, const std::string& name) {
     const int o = world.objectIndex(name);
     if (o < 0) node.failAt("object", "unknown scene object '" + name + "'" + closestNameSuffix(name, object_names));
@@ -133,7 +138,7 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
   }
   int force_link = -2, force_object = -1;
   if (scenario.has_force_reference) {
-    force_link = frame_link(scenario.force_reference_node, scenario.force_reference.frame);
+    force_link = contact_link(scenario.force_reference_node, scenario.force_reference.frame);
     force_object = object_index(scenario.force_reference_node, scenario.force_reference.object);
   }
   std::string tracked = scenario.tracked_frame.empty()
@@ -265,7 +270,7 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
     FootColumns fc;
     fc.frame = model.frameIndex(f.frame);
     if (fc.frame < 0) f.node.failAt("frame", "unknown robot frame '" + f.frame + "'");
-    fc.link = frame_link(f.node, f.frame);
+    fc.link = contact_link(f.node, f.frame);
     for (const ContactVariable& cv : controller->layout().contacts())
       if (cv.frame == fc.frame && cv.dimension == 6) fc.wrench = cv.offset - controller->layout().wrenchOffset();
     fc.half_x = f.size_x / 2, fc.half_y = f.size_y / 2;

@@ -49,7 +49,24 @@ SimulationWorld::SimulationWorld(const Model& model, const std::string& urdf_pat
   }
   world_->addMultiBody(&mb);
   colliders_ = attachLinkColliders(robot_, urdf_path, *world_, options.robot_friction);
+  syncKinematics();
+}
+
+// Link transforms AND their colliders' world transforms: Bullet's
+// forwardKinematics() moves the links only; without the colliders' update the
+// first collision detection after a state is written sees every link collider
+// where it was before (at the world origin for a new robot: deep in the floor).
+void SimulationWorld::syncKinematics() {
   world_->forwardKinematics();
+  for (int b = 0; b < world_->getNumMultibodies(); ++b)
+    world_->getMultiBody(b)->updateCollisionObjectWorldTransforms(scratch_rotations_, scratch_origins_);
+}
+
+int SimulationWorld::robotContactLink(const std::string& frame) const {
+  int link = robotLink(frame);
+  const btMultiBody& mb = *robot_.multibody;
+  while (link >= 0 && mb.getLink(link).m_collider == nullptr) link = mb.getParent(link);
+  return link;
 }
 
 SimulationWorld::~SimulationWorld() {
@@ -104,13 +121,13 @@ int SimulationWorld::addObject(const SceneObjectSpec& spec) {
     o.collider = o.body.get();
   }
   objects_.push_back(std::move(o));
-  world_->forwardKinematics();
+  syncKinematics();
   return numObjects() - 1;
 }
 
 void SimulationWorld::setRobotState(const RobotState& state) {
   mapping_.writeState(*robot_.multibody, state.q, state.v);
-  world_->forwardKinematics();
+  syncKinematics();
 }
 
 void SimulationWorld::readRobotState(RobotState& state) const {
@@ -128,7 +145,7 @@ void SimulationWorld::step() {
   // One internal step of exactly `period` (no interpolation, no substeps);
   // the world adds gravity to every multibody and clears the forces after it.
   world_->stepSimulation(options_.period, 0, options_.period);
-  world_->forwardKinematics();
+  syncKinematics();
   time_ += options_.period;
 }
 

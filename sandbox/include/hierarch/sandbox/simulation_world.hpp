@@ -60,6 +60,10 @@ class SimulationWorld {
 
   /// Bullet link of a robot frame (a URDF link name); -1 the base; -2 unknown.
   int robotLink(const std::string& frame) const { return mapping_.linkOfUrdfLink(frame); }
+  /// The link whose collider carries a frame's contacts: the frame's own
+  /// link, or its nearest ancestor with a collider (a sole or tool frame is a
+  /// collider-less fixed link of the body that touches). -2 when unknown.
+  int robotContactLink(const std::string& frame) const;
   /// World pose of a robot frame's URDF link (from Bullet).
   Transform linkPose(int robot_link) const { return mapping_.urdfLinkPose(*robot_.multibody, robot_link); }
   /// Sum of the normal contact forces (N) between the object and one robot
@@ -97,6 +101,9 @@ class SimulationWorld {
   double planeDistance(const Vector3& point, int object) const;
 
  private:
+  void syncKinematics();
+  btAlignedObjectArray<btQuaternion> scratch_rotations_;
+  btAlignedObjectArray<btVector3> scratch_origins_;
   struct Object {
     SceneObjectSpec spec;
     std::unique_ptr<btCollisionShape> shape;
