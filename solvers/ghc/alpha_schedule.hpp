@@ -28,6 +28,22 @@ class AlphaSchedule {
     const int k = i * nt_ + j;
     active_[k] = 1, a0_[k] = a0, a1_[k] = a1, t1_[k] = t1, t2_[k] = t2;
   }
+  /// HierarchySolver::setPriority: alpha_ij = a now (alpha_ji = 1 - a), any
+  /// transition of the pair cancelled. False (nothing changed) on a bad argument.
+  bool setNow(int i, int j, double a, GeneralizedProjectors& projectors) {
+    if (!valid(i, j, a)) return false;
+    cancel(i, j);
+    projectors.setAlpha(i, j, a);
+    if (i != j) projectors.setAlpha(j, i, 1.0 - a);
+    return true;
+  }
+  /// HierarchySolver::scheduleTransition: from the current alpha_ij to a1
+  /// over [t1, t2]. False (nothing changed) on a bad argument.
+  bool transition(int i, int j, double a1, double t1, double t2, const GeneralizedProjectors& projectors) {
+    if (!valid(i, j, a1) || !(t2 > t1)) return false;
+    schedule(i, j, projectors.alpha(i, j), a1, t1, t2);
+    return true;
+  }
   /// Writes the scheduled alphas at time t into the projectors.
   void apply(double t, GeneralizedProjectors& projectors) {
     for (int i = 0; i < nt_; ++i)

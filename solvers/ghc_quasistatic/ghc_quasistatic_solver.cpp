@@ -206,18 +206,10 @@ class GhcQuasiStaticSolver final : public HierarchySolver {
     out.x.head(nv_) = force_;
   }
 
-  bool setPriority(int i, int j, double alpha) override {
-    if (!schedule_.valid(i, j, alpha)) return false;
-    schedule_.cancel(i, j);
-    projectors_.setAlpha(i, j, alpha);
-    if (i != j) projectors_.setAlpha(j, i, 1.0 - alpha);
-    return true;
-  }
+  bool setPriority(int i, int j, double alpha) override { return schedule_.setNow(i, j, alpha, projectors_); }
 
   bool scheduleTransition(int i, int j, double target, double t1, double t2) override {
-    if (!schedule_.valid(i, j, target) || !(t2 > t1)) return false;
-    schedule_.schedule(i, j, projectors_.alpha(i, j), target, t1, t2);
-    return true;
+    return schedule_.transition(i, j, target, t1, t2, projectors_);
   }
 
  private:
