@@ -149,26 +149,50 @@ void SimulationWorld::step() {
   time_ += options_.period;
 }
 
+// Calls visit(point, robot_on_a) for every touching point (distance within the
+// manifold's processing threshold) between a robot link — `robot_link`, or any
+// with kAllLinks — and `object` (nullptr: any other collider); robot_on_a tells
+// which side of the manifold the robot is on.
+template <typename Visit>
+void SimulationWorld::forEachRobotContact(int robot_link, const btCollisionObject* object, Visit&& visit) const {
+  const auto is_robot = [&](const btCollisionObject* c) {
+    const btMultiBodyLinkCollider* link = btMultiBodyLinkCollider::upcast(c);
+    return link != nullptr && link->m_multiBody == robot_.multibody.get() &&
+           (robot_link == kAllLinks || link->m_link == robot_link);
+  };
+  for (int m = 0; m < dispatcher_->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher_->getManifoldByIndexInternal(m);
+    const btCollisionObject* a = manifold->getBody0();
+    const btCollisionObject* b = manifold->getBody1();
+    bool robot_on_a;
+    if (object != nullptr) {
+      if (b == object && is_robot(a))
+        robot_on_a = true;
+      else if (a == object && is_robot(b))
+        robot_on_a = false;
+      else
+        continue;
+    } else if (is_robot(a)) {
+      robot_on_a = true;
+    } else if (is_robot(b)) {
+      robot_on_a = false;
+    } else {
+      continue;
+    }
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      const btManifoldPoint& pt = manifold->getContactPoint(p);
+      if (pt.getDistance() <= manifold->getContactProcessingThreshold()) visit(pt, robot_on_a);
+    }
+  }
+}
+
 double SimulationWorld::normalContactForce(int robot_link, int object) const {
   const btCollisionObject* target = objects_[object].collider;
   if (target == nullptr) return 0.0;
   double total = 0.0;
-  const int n = dispatcher_->getNumManifolds();
-  for (int m = 0; m < n; ++m) {
-    const btPersistentManifold* manifold = dispatcher_->getManifoldByIndexInternal(m);
-    const btCollisionObject* a = manifold->getBody0();
-    const btCollisionObject* b = manifold->getBody1();
-    const btCollisionObject* other = a == target ? b : (b == target ? a : nullptr);
-    if (other == nullptr) continue;
-    const btMultiBodyLinkCollider* link = btMultiBodyLinkCollider::upcast(other);
-    if (link == nullptr || link->m_multiBody != robot_.multibody.get()) continue;
-    if (robot_link != kAllLinks && link->m_link != robot_link) continue;
-    for (int p = 0; p < manifold->getNumContacts(); ++p) {
-      const btManifoldPoint& pt = manifold->getContactPoint(p);
-      if (pt.getDistance() <= manifold->getContactProcessingThreshold())
-        total += pt.getAppliedImpulse() / options_.period;
-    }
-  }
+  forEachRobotContact(robot_link, target, [&](const btManifoldPoint& pt, bool) {
+    total += pt.getAppliedImpulse() / options_.period;
+  });
   return total;
 }
 
@@ -177,32 +201,19 @@ Vector3 SimulationWorld::contactForce(int robot_link, int object, Vector3* centr
   Vector3 total = Vector3::Zero(), weighted = Vector3::Zero();
   double weight = 0.0;
   if (target != nullptr) {
-    for (int m = 0; m < dispatcher_->getNumManifolds(); ++m) {
-      const btPersistentManifold* manifold = dispatcher_->getManifoldByIndexInternal(m);
-      const btCollisionObject* a = manifold->getBody0();
-      const btCollisionObject* b = manifold->getBody1();
-      const btCollisionObject* other = a == target ? b : (b == target ? a : nullptr);
-      if (other == nullptr) continue;
-      const btMultiBodyLinkCollider* link = btMultiBodyLinkCollider::upcast(other);
-      if (link == nullptr || link->m_multiBody != robot_.multibody.get()) continue;
-      if (robot_link != kAllLinks && link->m_link != robot_link) continue;
+    forEachRobotContact(robot_link, target, [&](const btManifoldPoint& pt, bool robot_on_a) {
       // The solver applies the impulses along the normal on B and the
       // friction directions to body A (and their opposite to B).
-      const double sign = other == a ? 1.0 : -1.0;
-      for (int p = 0; p < manifold->getNumContacts(); ++p) {
-        const btManifoldPoint& pt = manifold->getContactPoint(p);
-        if (pt.getDistance() > manifold->getContactProcessingThreshold()) continue;
-        const btVector3 impulse = pt.m_normalWorldOnB * pt.getAppliedImpulse() +
-                                  pt.m_lateralFrictionDir1 * pt.m_appliedImpulseLateral1 +
-                                  pt.m_lateralFrictionDir2 * pt.m_appliedImpulseLateral2;
-        const Vector3 f = sign / options_.period * Vector3(impulse.x(), impulse.y(), impulse.z());
-        total += f;
-        const btVector3& at = other == a ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB();
-        const double w = pt.getAppliedImpulse();
-        weighted += w * Vector3(at.x(), at.y(), at.z());
-        weight += w;
-      }
-    }
+      const double sign = robot_on_a ? 1.0 : -1.0;
+      const btVector3 impulse = pt.m_normalWorldOnB * pt.getAppliedImpulse() +
+                                pt.m_lateralFrictionDir1 * pt.m_appliedImpulseLateral1 +
+                                pt.m_lateralFrictionDir2 * pt.m_appliedImpulseLateral2;
+      total += sign / options_.period * Vector3(impulse.x(), impulse.y(), impulse.z());
+      const btVector3& at = robot_on_a ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB();
+      const double w = pt.getAppliedImpulse();
+      weighted += w * Vector3(at.x(), at.y(), at.z());
+      weight += w;
+    });
   }
   if (centroid != nullptr) *centroid = weight > 0.0 ? Vector3(weighted / weight) : Vector3::Zero();
   return total;
@@ -243,37 +254,19 @@ Vector6 SimulationWorld::ftReading(int sensor) const {
 double SimulationWorld::linkCenterOfPressure(int robot_link, Vector3& cop) const {
   double total = 0.0;
   Vector3 moment = Vector3::Zero();
-  for (int m = 0; m < dispatcher_->getNumManifolds(); ++m) {
-    const btPersistentManifold* manifold = dispatcher_->getManifoldByIndexInternal(m);
-    const auto* a = btMultiBodyLinkCollider::upcast(manifold->getBody0());
-    const auto* b = btMultiBodyLinkCollider::upcast(manifold->getBody1());
-    const bool on_a = a && a->m_multiBody == robot_.multibody.get() && a->m_link == robot_link;
-    const bool on_b = b && b->m_multiBody == robot_.multibody.get() && b->m_link == robot_link;
-    if (!on_a && !on_b) continue;
-    for (int p = 0; p < manifold->getNumContacts(); ++p) {
-      const btManifoldPoint& pt = manifold->getContactPoint(p);
-      if (pt.getDistance() > manifold->getContactProcessingThreshold()) continue;
-      const double f = pt.getAppliedImpulse() / options_.period;
-      const btVector3& x = on_a ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB();
-      total += f;
-      moment += f * Vector3(x.x(), x.y(), x.z());
-    }
-  }
+  forEachRobotContact(robot_link, nullptr, [&](const btManifoldPoint& pt, bool robot_on_a) {
+    const double f = pt.getAppliedImpulse() / options_.period;
+    const btVector3& x = robot_on_a ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB();
+    total += f;
+    moment += f * Vector3(x.x(), x.y(), x.z());
+  });
   if (total > 0.0) cop = moment / total;
   return total;
 }
 
 int SimulationWorld::robotContactPoints() const {
   int count = 0;
-  for (int m = 0; m < dispatcher_->getNumManifolds(); ++m) {
-    const btPersistentManifold* manifold = dispatcher_->getManifoldByIndexInternal(m);
-    const auto* a = btMultiBodyLinkCollider::upcast(manifold->getBody0());
-    const auto* b = btMultiBodyLinkCollider::upcast(manifold->getBody1());
-    const bool robot = (a && a->m_multiBody == robot_.multibody.get()) || (b && b->m_multiBody == robot_.multibody.get());
-    if (!robot) continue;
-    for (int p = 0; p < manifold->getNumContacts(); ++p)
-      if (manifold->getContactPoint(p).getDistance() <= manifold->getContactProcessingThreshold()) ++count;
-  }
+  forEachRobotContact(kAllLinks, nullptr, [&](const btManifoldPoint&, bool) { ++count; });
   return count;
 }
 

@@ -102,6 +102,8 @@ class SimulationWorld {
 
  private:
   void syncKinematics();
+  template <typename Visit>
+  void forEachRobotContact(int robot_link, const btCollisionObject* object, Visit&& visit) const;
   btAlignedObjectArray<btQuaternion> scratch_rotations_;
   btAlignedObjectArray<btVector3> scratch_origins_;
   struct Object {
