@@ -4,4 +4,5 @@ hierarch_add_plugin(tasks SOURCES
   com_task.cpp
   momentum_task.cpp
   wrench_task.cpp
+  force_task.cpp
   tasks_plugin.cpp)

@@ -11,5 +11,6 @@ std::unique_ptr<Task> makePostureTask(const TaskSetup& setup);
 std::unique_ptr<Task> makeComTask(const TaskSetup& setup);
 std::unique_ptr<Task> makeMomentumTask(const TaskSetup& setup);
 std::unique_ptr<Task> makeWrenchTask(const TaskSetup& setup);
+std::unique_ptr<Task> makeForceTask(const TaskSetup& setup);
 
 }  // namespace hierarch::tasks

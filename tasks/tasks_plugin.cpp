@@ -8,4 +8,5 @@ HIERARCH_PLUGIN("tasks", registrar) {
   registrar.addTask("com", hierarch::tasks::makeComTask);
   registrar.addTask("momentum", hierarch::tasks::makeMomentumTask);
   registrar.addTask("wrench", hierarch::tasks::makeWrenchTask);
+  registrar.addTask("force", hierarch::tasks::makeForceTask);
 }

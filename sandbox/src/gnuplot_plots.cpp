@@ -112,6 +112,19 @@ PlotResult drawPlots(const PlotRequest& r) {
          << axis[k] << "'";
     gp << "\n";
   }
+  // 6c. Force tasks: alphas of their pairs, measured force against its reference.
+  if (!r.task_forces.empty()) {
+    output("force_tasks.png");
+    gp << "set multiplot layout 2,1 title 'force tasks'\nset xlabel ''\nset ylabel 'alpha'\nset yrange [-0.05:1.05]\n";
+    if (!r.force_alphas.empty())
+      gp << "plot " << series(data, log, r.force_alphas) << "\n";
+    else
+      gp << "set label 1 'no alphas (not a GHC solver)' at graph 0.5,0.5 center\nplot NaN notitle\nunset label 1\n";
+    gp << "unset yrange\nset ylabel 'N'\nset xlabel 'time (s)'\nplot " << series(data, log, r.task_forces);
+    for (const int c : r.task_force_references)
+      gp << ", " << data << " using 1:" << c + 1 << " with lines dt 2 title " << quoted(title(log, c));
+    gp << "\nunset multiplot\n";
+  }
   // 7. Integrated |jerk|.
   if (r.jerk_integral >= 0) {
     output("jerk.png");

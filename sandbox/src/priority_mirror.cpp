@@ -1,6 +1,8 @@
 #include "hierarch/sandbox/priority_mirror.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace hierarch::sandbox {
 
@@ -29,10 +31,19 @@ double PriorityMirror::value(int i, int j, double t) const {
   return e.a0 + (e.a1 - e.a0) * (0.5 - 0.5 * std::cos(M_PI * (t - e.t1) / (e.t2 - e.t1)));
 }
 
+double PriorityMirror::lastChange(int i) const {
+  double last = -std::numeric_limits<double>::infinity();
+  for (int k = 0; k < n_; ++k) {
+    if (entry(i, k).scheduled) last = std::max(last, entry(i, k).t2);
+    if (entry(k, i).scheduled) last = std::max(last, entry(k, i).t2);
+  }
+  return last;
+}
+
 void PriorityMirror::schedule(int i, int j, double alpha, double t1, double t2) {
   const double a0 = t2 > t1 ? value(i, j, t1) : alpha;  // t2 <= t1: immediate
-  entry(i, j) = Entry{a0, alpha, t1, t2};
-  if (i != j) entry(j, i) = Entry{1.0 - a0, 1.0 - alpha, t1, t2};
+  entry(i, j) = Entry{a0, alpha, t1, t2, true};
+  if (i != j) entry(j, i) = Entry{1.0 - a0, 1.0 - alpha, t1, t2, true};
 }
 
 }  // namespace hierarch::sandbox

@@ -104,6 +104,11 @@ std::string metricsJson(const RunMetrics& m) {
   w.key("integrated_jerk_total").value(m.integrated_jerk_total);
   w.key("contact_force_rms_error").value(m.contact_force_rms_error);
   if (m.has_wrench_estimation) w.key("wrench_estimation_rms_error").value(m.wrench_estimation_rms_error);
+  if (m.has_force_tasks) {
+    w.key("force_rms_error").value(m.force_rms_error);
+    w.key("force_peak_error_after_transition").value(m.force_peak_error_after_transition);
+    w.key("force_steady_time").value(m.force_steady_time);
+  }
   if (m.has_feet) {
     w.key("com_rms_error").value(m.com_rms_error);
     w.key("min_cop_margin").value(m.min_cop_margin);

@@ -295,6 +295,17 @@ Scenario parseScenario(const ConfigNode& root) {
     s.estimation_settle = positive(w, "settle", 0.0, true);
     w.checkNoUnknownKeys();
   }
+  for (const ConfigNode& f : root.sequence("force_tasks", "force task")) {
+    if (!f.isMap()) f.fail("a force task entry must be a map {task, frame, object, settle}");
+    ForceTaskSpec spec;
+    spec.node = f;
+    spec.task = f.get<std::string>("task");
+    spec.frame = f.get<std::string>("frame", "");
+    spec.object = f.get<std::string>("object");
+    spec.settle = positive(f, "settle", 0.3, true);
+    f.checkNoUnknownKeys();
+    s.force_tasks.push_back(spec);
+  }
   for (const ConfigNode& f : root.sequence("feet", "foot")) {
     if (!f.isMap()) f.fail("a foot must be a map {frame, size: [x, y]}");
     FootSpec foot;

@@ -14,6 +14,7 @@
 #include "hierarch/model/center_of_mass.hpp"
 #include "hierarch/model/kinematics.hpp"
 #include "hierarch/problem/controller.hpp"
+#include "hierarch/sandbox/force_task_feedback.hpp"
 #include "hierarch/sandbox/gnuplot_plots.hpp"
 #include "hierarch/sandbox/scenario_director.hpp"
 #include "hierarch/sandbox/simulation_world.hpp"
@@ -240,6 +241,7 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
     log.addColumn("bullet_force_z");
     mc.estimation_settle = scenario.estimation_settle;
   }
+  ForceTaskFeedback force_tasks(scenario, *controller, world, director, log);
   const int ee_x = tracked_link >= -1 ? log.addColumn("ee_x") : -1;
   const int ee_y = tracked_link >= -1 ? log.addColumn("ee_y") : -1;
   const int ee_z = tracked_link >= -1 ? log.addColumn("ee_z") : -1;
@@ -284,8 +286,9 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
   Data kin(model);
   if (!feet.empty()) {
     com_task = controller->taskIndex(scenario.com_task);
-    if (com_task < 0 || controller->task(com_task).fullDimension() != 3)
-      scenario.root.failAt("com_task", "no 3-D CoM task '" + scenario.com_task + "'");
+    if (com_task < 0 || std::string(controller->task(com_task).type()) != "com" ||
+        controller->task(com_task).dimension() != controller->task(com_task).fullDimension())
+      scenario.root.failAt("com_task", "no CoM task '" + scenario.com_task + "' (type com, 3-D or horizontal, no selection)");
     com_y_col = log.addColumn("com_y");
     com_ref_y_col = log.addColumn("com_ref_y");
     tau_norm_col = log.addColumn("tau_norm");
@@ -310,6 +313,7 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
     const double t = k * dt;
     world.readRobotState(state);
     director.beforeUpdate(t);
+    force_tasks.feed();
     const auto t0 = std::chrono::steady_clock::now();
     const Command& cmd = controller->update(state, t);
     const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
@@ -343,6 +347,7 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
     if (obstacle.present)
       row[mc.distance] = obstacle.normal.dot(world.linkPose(obstacle.link).translation) - obstacle.offset;
     if (scenario.has_force_reference) row[mc.contact_force] = world.normalContactForce(force_link, force_object);
+    force_tasks.record(t, row);
     for (int k = 0; k < world.numFtSensors(); ++k) ft_readings.col(k) = world.ftReading(k);
     for (std::size_t c = 0; c < ft_cols.size(); ++c) row[ft_cols[c]] = ft_readings(c % 6, static_cast<int>(c / 6));
     if (estimator) {
@@ -408,6 +413,7 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
   m.mean_step_time_us = steps > 0 ? step_sum / steps : 0.0;
   m.max_step_time_us = step_max;
   computeRunMetrics(log, mc, director.phases(), dt, m);
+  force_tasks.finish(m);
   if (!feet.empty()) {
     m.has_feet = true;
     m.com_rms_error = steps > 0 ? std::sqrt(com_sq / steps) : 0.0;
@@ -443,8 +449,13 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
     plot.title = scenario.name + " (" + m.solver + ")";
     plot.log = &log;
     plot.task_errors = err_cols;
-    for (const AlphaColumn& a : alpha_cols)
+    for (const AlphaColumn& a : alpha_cols) {
       if (a.i != a.j) plot.alphas.push_back(a.col);
+      if (force_tasks.feeds(controller->task(a.i).name()) || force_tasks.feeds(controller->task(a.j).name()))
+        plot.force_alphas.push_back(a.col);
+    }
+    plot.task_forces = force_tasks.forceColumns();
+    plot.task_force_references = force_tasks.referenceColumns();
     plot.velocities = mc.v;
     plot.torques = mc.tau;
     plot.velocity_limit = velocity_bound;

@@ -21,10 +21,11 @@
 //        constraints with qdd terms (equation of motion, contact
 //        accelerations, joint position/velocity limits, obstacle) are skipped.
 //
-// w*_k = Kp e_k - Kd J_k v (the task's PD on its selected axes; J_k its
-// Jacobian()'s selected rows). The output is x = [qdd | tau | w_c] with qdd
-// the forward dynamics qdd = M^-1 (S^T tau + J_c^T w_c - h(q, v)), so that x
-// satisfies the equation-of-motion rows exactly.
+// w*_k = MotionTask::desiredWrench: by default the task's PID as a virtual
+// spring-damper, Kp e_k + Kd (xd_ref - J_k v) + Ki int(e_k); a force task's
+// force reference with its force feedback. J_k: the task's selected rows.
+// The output is x = [qdd | tau | w_c] with qdd the forward dynamics
+// qdd = M^-1 (S^T tau + J_c^T w_c - h(q, v)), so that x satisfies the equation-of-motion rows exactly.
 //
 // YAML (solver node): type: ghc-quasistatic, levels, alpha, regularization
 // (default 1e-6), epsilon (default 1e-9): as for `ghc`.
@@ -89,7 +90,6 @@ class GhcQuasiStaticSolver final : public HierarchySolver {
       for (int j = 0; j < nt_; ++j) projectors_.setAlpha(i, j, alpha(i, j));
     J_ = Eigen::MatrixXd::Zero(std::max(nr_, 1), nv_);
     target_ = Eigen::VectorXd::Zero(std::max(nr_, 1));
-    Jv_ = Eigen::VectorXd::Zero(6 * 4 + nv_);
     nz_ = nr_ + nw_;
     G_ = Eigen::MatrixXd::Zero(nv_, nz_);
     n_rows_ = 0;
@@ -109,25 +109,16 @@ class GhcQuasiStaticSolver final : public HierarchySolver {
       out.message = "the ghc-quasistatic solver was not configured for these tasks";
       return;
     }
-    const VectorX& v = ctx.state.v;
     // --- Task Jacobians, desired wrenches, projectors ----------------------------
     for (int k = 0; k < nt_; ++k) {
       if (offset_[k] < 0) continue;
       const Task& t = *tasks[k];
       const int d = t.dimension();
-      const auto* motion = dynamic_cast<const MotionTask*>(&t);
-      if (motion == nullptr) {  // a non-PD task on qdd: its rows, no desired wrench
-        J_.middleRows(offset_[k], d) = t.matrix().leftCols(nv_);
+      J_.middleRows(offset_[k], d) = t.matrix().leftCols(nv_);
+      if (const auto* motion = dynamic_cast<const MotionTask*>(&t))
+        motion->desiredWrench(ctx, target_.segment(offset_[k], d));
+      else  // a non-PD task on qdd: its rows, no desired wrench
         target_.segment(offset_[k], d).setZero();
-        continue;
-      }
-      const std::vector<int>& axes = t.selectedAxes();
-      for (int r = 0; r < d; ++r) {
-        const int a = axes[r];
-        J_.row(offset_[k] + r) = motion->jacobian().row(a);
-        const double jv = motion->jacobian().row(a).dot(v);
-        target_[offset_[k] + r] = motion->kp()[a] * t.error()[r] - motion->kd()[a] * jv;
-      }
     }
     schedule_.apply(ctx.time, projectors_);
     projectors_.compute(J_, epsilon_);
@@ -249,7 +240,7 @@ class GhcQuasiStaticSolver final : public HierarchySolver {
   ghc::AlphaSchedule schedule_;
   Eigen::MatrixXd J_, G_, Jc_;
   Matrix6X contact_jacobian_;
-  Eigen::VectorXd target_, Jv_, force_;
+  Eigen::VectorXd target_, force_;
   Eigen::RowVectorXd row_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
   std::function<std::unique_ptr<QpBackend>()> make_qp_;

@@ -74,6 +74,27 @@ TEST(GhcQuasiStatic, KukaTorqueIsGravityPlusJacobianTransposeWrench) {
   }
 }
 
+TEST(GhcQuasiStatic, ForceTaskPushesWithItsReferencePlusFeedback) {
+  // tau = g + J_n^T w, w = (F_ref + force_kp (F_ref - F)) / (1 + regularization), J_n = n^T J_lin.
+  auto c = build(kuka("  - {name: push, type: force, frame: lwr_ee, direction: [0, 0, -1], target: 25, force_kp: 0.5}\n",
+                      "[[push]]", ""));
+  std::mt19937 gen(12);
+  Data d(c->model());
+  for (int s = 0; s < kProblems; ++s) {
+    const RobotState state = randomState(*c, gen, 0, 0.8);
+    const double measured = 40.0 * (s % 5) / 4.0;
+    ASSERT_TRUE(c->task("push").setMeasurement(VectorX::Constant(1, measured)));
+    const Command& cmd = c->update(state, 0.0);
+    ASSERT_EQ(cmd.status, SolveStatus::Optimal) << cmd.message;
+    const auto& t = dynamic_cast<const MotionTask&>(c->task("push"));
+    const VectorX g = generalizedGravity(c->model(), d, state.q);
+    const double w = (25.0 + 0.5 * (25.0 - measured)) / (1.0 + 1e-8);
+    const VectorX expected = g + t.jacobian().row(0).transpose() * w;
+    EXPECT_LT((cmd.tau - expected).cwiseAbs().maxCoeff(), 1e-9 * (1.0 + expected.cwiseAbs().maxCoeff())) << s;
+    EXPECT_NEAR(cmd.tasks[0].error, std::abs(25.0 - measured), 1e-12);
+  }
+}
+
 TEST(GhcQuasiStatic, KukaTopWrenchIgnoresLowerTasksAndTorqueBoundsHold) {
   const std::string tasks =
       "  - {name: ee, type: cartesian, frame: lwr_ee, kp: 40, kd: 10}\n"

@@ -195,6 +195,34 @@ TEST(TaskRows, WrenchTaskWritesOnItsContactVariables) {
   EXPECT_NEAR(regulated->error()[2], 10.0, 1e-12);
 }
 
+TEST(TaskRows, PostureHoldTakesTheConfigurationOfTheFirstUpdate) {
+  TaskFixture f(test::projectModel("kuka_lwr4"));
+  const auto task = f.make("posture", "{target: hold, kp: 10, kd: 0}");
+  std::mt19937 rng(3);
+  RobotState s = randomState(f.model, rng);
+  const VectorX first = s.q;
+  f.update(*task, s);
+  EXPECT_EQ(task->error().cwiseAbs().maxCoeff(), 0.0);
+  s.q.array() += 0.1;
+  f.update(*task, s);
+  EXPECT_LT((task->error() + VectorX::Constant(f.model.nv, 0.1)).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((task->target() - first).cwiseAbs().maxCoeff(), 1e-15);
+}
+
+TEST(TaskRows, PostureGainsPerJointName) {
+  TaskFixture f(test::projectModel("kuka_lwr4"));
+  const auto task = f.make("posture", "{kp: {default: 40, lwr_joint_6: 4}, kd: {lwr_joint_6: 0.5}}");
+  const auto& m = dynamic_cast<const MotionTask&>(*task);
+  const int a6 = f.model.bodies[f.model.jointBodyIndex("lwr_joint_6")].idx_v;
+  for (int k = 0; k < f.model.nv; ++k) {
+    EXPECT_EQ(m.kp()[k], k == a6 ? 4.0 : 40.0) << k;
+    EXPECT_NEAR(m.kd()[k], k == a6 ? 0.5 : 2.0 * std::sqrt(40.0), 1e-12) << k;
+  }
+  EXPECT_THROW(f.make("posture", "{kp: {lwr_joint_9: 4}}"), ConfigError);
+  EXPECT_THROW(f.make("posture", "{kp: {default: -1}}"), ConfigError);
+  EXPECT_THROW(f.make("cartesian", "{frame: lwr_ee, kp: {x: 3}}"), ConfigError);
+}
+
 TEST(TaskRows, SetTargetChecksSizeAndFiniteness) {
   TaskFixture f(test::projectModel("kuka_lwr4"));
   const auto task = f.make("cartesian", "{frame: lwr_ee, mode: pose}");

@@ -16,13 +16,18 @@ Task::Task(const TaskSetup& setup, int full_dimension) : name_(setup.name), full
   error_ = VectorX::Zero(dimension());
 }
 
-MotionTask::MotionTask(const TaskSetup& setup, int full_dimension) : Task(setup, full_dimension) {
+MotionTask::MotionTask(const TaskSetup& setup, int full_dimension, bool gain_maps) : Task(setup, full_dimension) {
   const int n = full_dimension;
   const ConfigNode& c = setup.config;
-  kp_ = c.vector("kp", n, VectorX::Constant(n, 30.0));
+  auto gain = [&](const char* key, const VectorX& fallback) -> VectorX {
+    if (!c.has(key) || !c.child(key).isMap()) return c.vector(key, n, fallback);
+    if (!gain_maps) c.failAt(key, "expected a number or a list of " + std::to_string(n) + " numbers");
+    return fallback;
+  };
+  kp_ = gain("kp", VectorX::Constant(n, 30.0));
   // Critically damped by default: kd = 2 sqrt(kp).
-  kd_ = c.vector("kd", n, VectorX(2.0 * kp_.cwiseMax(0.0).cwiseSqrt()));
-  ki_ = c.vector("ki", n, VectorX::Zero(n));
+  kd_ = gain("kd", VectorX(2.0 * kp_.cwiseMax(0.0).cwiseSqrt()));
+  ki_ = gain("ki", VectorX::Zero(n));
   integral_limit_ = c.vector("integral_limit", n, VectorX::Constant(n, std::numeric_limits<double>::infinity()));
   if ((kp_.array() < 0).any()) c.failAt("kp", "gains must be non-negative");
   if ((kd_.array() < 0).any()) c.failAt("kd", "gains must be non-negative");
@@ -56,6 +61,15 @@ void MotionTask::update(const ControlContext& ctx) {
     A_.row(r).head(nv) = jacobian_.row(k);
     b_[r] = desired_[k] - drift_[k];
     error_[r] = full_error_[k];
+  }
+}
+
+void MotionTask::desiredWrench(const ControlContext& ctx, Eigen::Ref<VectorX> wrench) const {
+  const std::vector<int>& rows = selected();
+  for (int r = 0; r < dimension(); ++r) {
+    const int k = rows[r];
+    const double jv = jacobian_.row(k).dot(ctx.state.v);
+    wrench[r] = kp_[k] * full_error_[k] + kd_[k] * (velocity_ref_[k] - jv) + ki_[k] * integral_[k];
   }
 }
 

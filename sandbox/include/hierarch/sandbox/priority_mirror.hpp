@@ -19,6 +19,9 @@ class PriorityMirror {
   double value(int i, int j, double t) const;
   /// The value alpha_ij settles at (the end of its last transition).
   double target(int i, int j) const { return entry(i, j).a1; }
+  /// The end of the last transition of any alpha_ik or alpha_ki (k any task,
+  /// i itself included); -inf when none was ever scheduled.
+  double lastChange(int i) const;
   /// Records a transition of alpha_ij (and alpha_ji = 1 - alpha_ij) from its value at t1.
   void schedule(int i, int j, double alpha, double t1, double t2);
   /// The strict alphas of `levels` (task indices).
@@ -27,6 +30,7 @@ class PriorityMirror {
  private:
   struct Entry {
     double a0 = 0.0, a1 = 0.0, t1 = 0.0, t2 = 0.0;
+    bool scheduled = false;
   };
   const Entry& entry(int i, int j) const { return entries_[i * n_ + j]; }
   Entry& entry(int i, int j) { return entries_[i * n_ + j]; }

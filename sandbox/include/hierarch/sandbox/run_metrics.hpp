@@ -32,6 +32,10 @@ struct RunMetrics {
   bool has_wrench_estimation = false;
   double wrench_estimation_rms_error = 0.0;
   std::vector<PhaseMetrics> phases;
+  /// With `force_tasks` (ForceTaskFeedback): rms of F - F_ref over the steady
+  /// periods, max |F - F_ref| over the settling ones (N), steady time (s).
+  bool has_force_tasks = false;
+  double force_rms_error = 0.0, force_peak_error_after_transition = 0.0, force_steady_time = 0.0;
   // Balancing (scenarios with `feet:`; the keys are written only then).
   bool has_feet = false;
   double com_rms_error = 0.0;          ///< rms of |CoM task error| (m)

@@ -66,6 +66,15 @@ struct FootSpec {
   ConfigNode node;
 };
 
+/// `force_tasks:` entry: Bullet's normal contact force between `frame`'s link
+/// and `object`, fed every period to the force task `task`
+/// (Task::setMeasurement) and scored (force_rms_error, ...).
+struct ForceTaskSpec {
+  std::string task, frame, object;
+  double settle = 0.3;  ///< s after a task's last alpha change before its error counts as steady
+  ConfigNode node;
+};
+
 struct Scenario {
   std::string file;
   std::string name;           ///< `name:` or the file's stem
@@ -91,6 +100,7 @@ struct Scenario {
   std::string estimation_sensor, estimation_frame, estimation_type = "force", estimation_object;
   double estimation_settle = 0.0;  ///< s after the first contact before the error counts
   ConfigNode wrench_estimation_node;
+  std::vector<ForceTaskSpec> force_tasks;  ///< `force_tasks:` measured forces fed to force tasks
   std::vector<FootSpec> feet;           ///< `feet:` (balancing metrics when not empty)
   std::string com_task = "com";         ///< `com_task:` the CoM task of the balancing metrics
   std::string tracked_frame;            ///< `ee_frame:` for the path plot ("" = first cartesian task's frame)

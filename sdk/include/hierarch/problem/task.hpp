@@ -66,6 +66,19 @@ class Task {
   /// The current reference, in setTarget's encoding.
   virtual VectorX target() const { return VectorX(); }
 
+  /// Size of the sensor reading setMeasurement() takes; 0: the task uses no
+  /// measurement (e.g. a force task takes the measured force along its
+  /// direction, 1 number).
+  virtual int measurementSize() const { return 0; }
+  /// Feeds the task's sensor reading for the next update (the caller's loop
+  /// provides it every period). Returns false (and changes nothing) when the
+  /// task takes no measurement, the size is wrong or an entry is not finite.
+  /// Must not allocate.
+  virtual bool setMeasurement(const Eigen::Ref<const VectorX>& measurement) {
+    (void)measurement;
+    return false;
+  }
+
  protected:
   const std::vector<int>& selected() const { return selected_; }
   MatrixX A_;
@@ -85,7 +98,10 @@ class Task {
 /// Gains read from `kp`, `kd`, `ki` (scalar or per axis), `integral_limit`.
 class MotionTask : public Task {
  public:
-  MotionTask(const TaskSetup& setup, int full_dimension);
+  /// gain_maps: a `kp`, `kd` or `ki` given as a YAML map is left to the derived
+  /// task (e.g. per joint name; the defaults stand until it calls setGains);
+  /// otherwise a map is a configuration error.
+  MotionTask(const TaskSetup& setup, int full_dimension, bool gain_maps = false);
 
   void update(const ControlContext& ctx) final;
   void reset() override { integral_.setZero(); }
@@ -101,6 +117,14 @@ class MotionTask : public Task {
   const MatrixX& jacobian() const { return jacobian_; }
   const VectorX& drift() const { return drift_; }
 
+  /// The task wrench a Jacobian-transpose (quasi-static) formulation applies
+  /// through J^T on the selected rows, for the state of the last update. By
+  /// default the task's PID seen as a virtual spring-damper,
+  ///   w* = Kp e + Kd (xd_ref - J v) + Ki int(e);
+  /// a force task returns its force reference with its force feedback.
+  /// `wrench` has dimension() entries. Must not allocate.
+  virtual void desiredWrench(const ControlContext& ctx, Eigen::Ref<VectorX> wrench) const;
+
  protected:
   /// Fills the full-dimension Jacobian, drift Jdot v and error e = ref - x.
   virtual void evaluate(const ControlContext& ctx, Eigen::Ref<MatrixX> jacobian, Eigen::Ref<VectorX> drift,
@@ -112,6 +136,12 @@ class MotionTask : public Task {
   VectorX integral_;
   MatrixX jacobian_;
   VectorX drift_, full_error_, desired_;
+
+ protected:
+  /// Integral of the full-dimension error (clamped by integral_limit).
+  const VectorX& integral() const { return integral_; }
+  const VectorX& referenceVelocity() const { return velocity_ref_; }
+  const VectorX& ki() const { return ki_; }
 };
 
 }  // namespace hierarch

@@ -1,0 +1,117 @@
+#include "hierarch/sandbox/force_task_feedback.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "hierarch/config/closest_name.hpp"
+
+namespace hierarch::sandbox {
+namespace {
+
+/// The `frame` key of the controller config's task `name` ("" when absent).
+std::string taskFrame(const ConfigNode& controller, const std::string& name) {
+  const YAML::Node tasks = controller.yaml()["tasks"];
+  if (tasks.IsSequence())
+    for (const YAML::Node& t : tasks)
+      if (t.IsMap() && t["name"].IsScalar() && t["name"].as<std::string>() == name && t["frame"].IsScalar())
+        return t["frame"].as<std::string>();
+  return "";
+}
+
+}  // namespace
+
+ForceTaskFeedback::ForceTaskFeedback(const Scenario& scenario, Controller& controller, const SimulationWorld& world,
+                                     const ScenarioDirector& director, SimulationLog& log)
+    : controller_(controller), world_(world), director_(director), dt_(controller.controlPeriod()) {
+  std::vector<std::string> objects;
+  for (int o = 0; o < world.numObjects(); ++o) objects.push_back(world.object(o).name);
+  for (const ForceTaskSpec& spec : scenario.force_tasks) {
+    const int index = controller.taskIndex(spec.task);
+    std::vector<std::string> names;
+    for (int k = 0; k < controller.numTasks(); ++k) names.push_back(controller.task(k).name());
+    if (index < 0)
+      spec.node.failAt("task", "unknown task '" + spec.task + "'" + closestNameSuffix(spec.task, names));
+    if (controller.task(index).measurementSize() != 1)
+      spec.node.failAt("task", "task '" + spec.task + "' (type " + controller.task(index).type() +
+                                   ") takes no force measurement; use a task of type force");
+    Channel c;
+    c.task = spec.task;
+    const std::string frame = spec.frame.empty() ? taskFrame(scenario.controller, spec.task) : spec.frame;
+    if (frame.empty()) spec.node.failAt("frame", "missing: the task has no frame to take");
+    c.link = world.robotContactLink(frame);
+    if (c.link < -1) spec.node.failAt("frame", "unknown robot frame '" + frame + "'");
+    c.object = world.objectIndex(spec.object);
+    if (c.object < 0)
+      spec.node.failAt("object", "unknown scene object '" + spec.object + "'" + closestNameSuffix(spec.object, objects));
+    c.settle = spec.settle;
+    c.col_force = log.addColumn("force_" + spec.task);
+    c.col_ref = log.addColumn("force_ref_" + spec.task);
+    c.col_state = log.addColumn("force_state_" + spec.task);
+    channels_.push_back(c);
+  }
+}
+
+std::vector<int> ForceTaskFeedback::forceColumns() const {
+  std::vector<int> out;
+  for (const Channel& c : channels_) out.push_back(c.col_force);
+  return out;
+}
+
+std::vector<int> ForceTaskFeedback::referenceColumns() const {
+  std::vector<int> out;
+  for (const Channel& c : channels_) out.push_back(c.col_ref);
+  return out;
+}
+
+bool ForceTaskFeedback::feeds(const std::string& task) const {
+  return std::any_of(channels_.begin(), channels_.end(), [&](const Channel& c) { return c.task == task; });
+}
+
+void ForceTaskFeedback::feed() {
+  for (Channel& c : channels_) {
+    const int index = controller_.taskIndex(c.task);
+    if (index >= 0) controller_.task(index).setMeasurement(c.measured);
+    c.fed = c.measured[0];
+  }
+}
+
+void ForceTaskFeedback::record(double t, double* row) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (Channel& c : channels_) {
+    c.measured[0] = world_.normalContactForce(c.link, c.object);
+    const int index = controller_.taskIndex(c.task);
+    const bool present = index >= 0;
+    if (present && !c.present) c.added_at = t;
+    c.present = present;
+    // The reference of this period without Task::target() (which allocates):
+    // the force task's error is F_ref - (the measurement fed before the update).
+    const double ref = present ? c.fed + controller_.task(index).error()[0] : nan;
+    int state = 0;
+    if (present) {
+      if (director_.isGhc()) {
+        const PriorityMirror& a = director_.alphas();
+        if (a.target(index, index) == 0.0 && a.value(index, index, t) == 0.0)
+          state = t < a.lastChange(index) + c.settle ? 1 : 2;
+      } else {
+        state = t < c.added_at + c.settle ? 1 : 2;
+      }
+    }
+    const double e = c.measured[0] - ref;
+    if (state == 2) steady_sq_ += e * e, ++steady_n_;
+    if (state == 1) peak_ = std::max(peak_, std::abs(e)), ++settling_n_;
+    row[c.col_force] = c.measured[0];
+    row[c.col_ref] = ref;
+    row[c.col_state] = state;
+  }
+}
+
+void ForceTaskFeedback::finish(RunMetrics& m) const {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  m.has_force_tasks = !channels_.empty();
+  m.force_rms_error = steady_n_ > 0 ? std::sqrt(steady_sq_ / steady_n_) : nan;
+  m.force_peak_error_after_transition = settling_n_ > 0 ? peak_ : nan;
+  m.force_steady_time = steady_n_ * dt_;
+}
+
+}  // namespace hierarch::sandbox
