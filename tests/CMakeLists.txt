@@ -113,8 +113,9 @@ foreach(sandbox_test scenario_parsing_test spring_table_test k1_run_test kuka_sc
   add_dependencies(${sandbox_test} hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_ghc
                    hierarch_plugin_solver_hqp hierarch_plugin_solver_weighted hierarch_plugin_solver_tsid)
 endforeach()
-# H2a: CoM rms error bound (m), measured in docs/results.md (H2 / H3).
-target_compile_definitions(balance_scenarios_test PRIVATE COM_RMS_BOUND=1e-3)  # measured 1.3e-4 m (H2a)
+# CoM rms error bounds (m), measured in docs/results.md (H2 / H3).
+target_compile_definitions(balance_scenarios_test PRIVATE COM_RMS_BOUND=1e-3   # measured 1.3e-4 m (H2a)
+                                                          H3_COM_RMS_BOUND=1.5e-3)  # H3: 6.5e-4 m over the test's 5.5 s
 
 # Estimation from F/T sensors (sensor joints, sub-trees, contact wrenches) and CoP / FRI.
 hierarch_test(sensor_joints_test estimation/sensor_joints_test.cpp)

@@ -1,5 +1,5 @@
-# Controller of scenario H2a (h2a_com_sinusoid.yaml) and, with another
-# force_distribution, of H3 (h3_min_torque_*.yaml): humanoid32 standing on
+# Controller of scenario H2a (h2a_com_sinusoid.yaml); H3 (h3_controller_*.yaml)
+# has the same tasks, in a leaning stance, with other force distributions: humanoid32 standing on
 # both feet, balancing by force regulation (Nori et al.): the TSID solver fixes
 # the two sole wrenches from a centroidal-momentum-rate reference
 #   Hdot* = [m xdd_c*; -K_w L],  xdd_c* = the CoM task's PD acceleration,

@@ -1,12 +1,26 @@
-# Controller of scenario h3_min_torque_f0.yaml: h2a_controller.yaml with this
-# force distribution (see there for the tasks and the wrenches' points).
+# Controller of scenario h3_min_torque_f0.yaml: the tasks, contacts and
+# wrench points of h2a_controller.yaml (see there), in the stance below, with
+# f0 = 0: the W-weighted least-norm wrenches (moment_weight 1e4, as H2a; with
+# the paper's plain A^+ (moment_weight 1) the feet carry equal vertical forces
+# and the lateral shift is all M_x: the CoPs reach the sole edges at a CoM
+# 2.8 cm to the side and the robot falls at 1.27 s, docs/results.md).
 robot:
   urdf: ../models/humanoid32.urdf
   base: floating
 control_period: 0.001
 
+# Stance: a 0.065 rad (3.7 deg) forward lean at the ankles, the rest of the
+# body as at q = 0. At q = 0 the CoM is 3.1 cm behind the sole centres (4 cm
+# from the heels): every distribution then needs a total pitch moment of
+# m g 0.031 = 9 N m at the centres, and f0 = 0 splits it equally between the
+# feet, so the unloaded foot's CoP reached its heel (its load below 65 N, at a
+# CoM 3.7 cm to the side) and the foot tipped (docs/results.md, H3). With this
+# lean the CoM is above the sole centres (CoPs at rest within 0.2 mm of them).
+# Root pitched by the same angle about the ankle axes (0, +-0.07, 0.065), soles
+# flat on z = 0 at x = 0.02 as in the upright stance.
 initial_state:
-  base_pose: [0, 0, 0.62, 0, 0, 0, 1]     # soles on the ground plane z = 0
+  base_pose: [0.0360496, 0, 0.6188280, 0, 0.0324943, 0, 0.9994719]
+  joints: {l_ankle_pitch: -0.065, r_ankle_pitch: -0.065}
 
 tasks:
   - name: com
@@ -14,7 +28,9 @@ tasks:
     kp: 40
     kd: 13
   - name: posture
-    type: posture              # the initial (zero) configuration
+    type: posture              # target: the initial stance (model joint order)
+    target: [0, 0, 0, 0, -0.065, 0,   0, 0, 0, 0, -0.065, 0,   0, 0, 0,
+             0, 0, 0, 0, 0, 0, 0,   0, 0, 0,   0, 0, 0, 0, 0, 0, 0]
     kp: 20
     kd: 9
 

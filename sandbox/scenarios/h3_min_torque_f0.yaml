@@ -1,7 +1,8 @@
 # Scenario H3 (issue 6; Arslan's torque minimisation): humanoid32 on both
 # feet, the CoM on a lateral sinusoid of 0.05 m at 1 rad/s (period 2 pi s)
 # from t = 0.5 s; f_0 = 0 (the momentum distribution: the W-weighted pseudo-inverse only).
-# The three H3 runs differ only in the solver's force distribution.
+# The three H3 runs differ only in the solver's force distribution; the stance
+# (a 0.065 rad forward lean at the ankles, CoM above the sole centres) is in the controller.
 # Run:  build/bin/hierarch sandbox run sandbox/scenarios/h3_min_torque_f0.yaml
 name: h3_min_torque_f0
 controller: h3_controller_f0.yaml

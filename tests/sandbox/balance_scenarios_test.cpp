@@ -54,21 +54,36 @@ TEST(BalanceH2a, StandsTracksTheCoMAndKeepsTheFeet) {
   EXPECT_GE(m.min_cop_margin, -1e-9);
 }
 
-// DISABLED (issue 6 open): since the Bullet start-up fix (colliders placed
-// before the first step) H2(a) stands, but the H3 runs (5 cm at 1 rad/s) fall
-// at about 1.5 s ("equality constraints inconsistent" from then on), f0 = 0
-// and min-torque alike; not analysed yet.
-TEST(BalanceH3, DISABLED_MinTorqueLowersTheTorqueAndHoldsTheMomentBound) {
-  const double T = 3.5;
+// H3 (Arslan): the CoM on the lateral sinusoid of 0.05 m at 1 rad/s, 5.5 s
+// of it (both extremes, at 2.07 s and 5.21 s), f0 = 0 against min-torque with
+// the CoP inside the soles and min-torque with friction, CoP and |M_x| <= 4.
+// f0 = 0 and min-torque fell at 1.5 s in the upright stance: there the CoM is
+// 3.1 cm behind the sole centres, f0 = 0 shares the 9 N m pitch moment equally
+// and the unloaded foot's CoP reached its heel; the controllers now stand with a
+// 0.065 rad ankle lean (CoM above the sole centres), and the unconstrained
+// min-torque optimum, which leaves the unloaded sole from a CoM 3.7 cm to the
+// side on, has the sole rectangles as bounds (docs/results.md, H3). Measured
+// over 20 s: mean |tau| 10.18 (f0), 7.19, 7.20 N m; max |M_x| 0.16, 4.77,
+// 4.00 N m; CoM rms error 3.4e-4 m in all three; slip <= 2.2 mm.
+TEST(BalanceH3, MinTorqueLowersTheTorqueAndHoldsTheMomentBound) {
+  const double T = 5.5;
   const RunResult f0 = run("h3_min_torque_f0", T);
   const RunResult qp = run("h3_min_torque_min_torque", T);
   const RunResult bounded = run("h3_min_torque_min_torque_bounded", T);
   for (const RunResult* r : {&f0, &qp, &bounded}) {
-    EXPECT_EQ(r->failed_steps, 0) << r->metrics.scenario << ": " << r->first_failure;
-    EXPECT_FALSE(r->metrics.fell) << r->metrics.scenario;
+    const auto& m = r->metrics;
+    EXPECT_EQ(r->failed_steps, 0) << m.scenario << ": " << r->first_failure;
+    EXPECT_FALSE(m.fell) << m.scenario;
+    EXPECT_LT(m.com_rms_error, H3_COM_RMS_BOUND) << m.scenario;
+    EXPECT_LE(m.max_foot_slip, 4e-3) << m.scenario;
+    EXPECT_GE(m.min_cop_margin, -1e-9) << m.scenario;  // Bullet's CoP never outside a sole
   }
-  EXPECT_LT(qp.metrics.mean_torque_norm, f0.metrics.mean_torque_norm);
-  EXPECT_LT(bounded.metrics.mean_torque_norm, f0.metrics.mean_torque_norm);
+  // The torque minimisation: clearly below f0 = 0 (measured ratio ~0.7).
+  EXPECT_LT(qp.metrics.mean_torque_norm, 0.85 * f0.metrics.mean_torque_norm);
+  EXPECT_LT(bounded.metrics.mean_torque_norm, 0.85 * f0.metrics.mean_torque_norm);
+  EXPECT_LT(qp.metrics.max_torque_norm, f0.metrics.max_torque_norm);
+  // Without the bound the optimum uses more than 4 N m; with it, it holds.
+  EXPECT_GT(qp.metrics.max_abs_foot_moment_x, 4.2);
   EXPECT_LE(bounded.metrics.max_abs_foot_moment_x, 4.0 + 1e-6);
 }
 
