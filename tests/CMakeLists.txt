@@ -122,6 +122,10 @@ hierarch_test(contact_wrench_estimator_test estimation/contact_wrench_estimator_
 hierarch_test(center_of_pressure_test estimation/center_of_pressure_test.cpp)
 hierarch_allocation_test(estimation_no_allocation_test estimation/estimation_no_allocation_test.cpp)
 # H4: Bullet F/T readings against the SDK and the estimator (humanoid32, fixed base).
+# bullet_joint_feedback_test: Bullet's own joint feedback on a hand-built chain (the defect).
+hierarch_test(bullet_joint_feedback_test sandbox/bullet_joint_feedback_test.cpp)
+hierarch_allocation_test(ft_no_allocation_test sandbox/ft_no_allocation_test.cpp)
+target_link_libraries(ft_no_allocation_test PRIVATE hierarch_sandbox)
 hierarch_test(ft_sensing_test sandbox/ft_sensing_test.cpp)
 target_compile_definitions(ft_sensing_test PRIVATE HIERARCH_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/sandbox/scenarios")
 add_dependencies(ft_sensing_test hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_ghc)

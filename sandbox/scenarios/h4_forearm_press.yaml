@@ -1,11 +1,12 @@
 # Scenario H4 — F/T sensing in Bullet (issue #6, docs/estimation.md §5): humanoid32 on a fixed
 # base holds its right forearm level (elbow pi/2) above a narrow static box centred under the
 # r_forearm frame (1 mm gap), then at 1 s the elbow target is lowered by 0.5 rad (1 s cosine ramp)
-# and the forearm presses on the box. Bullet's readings of the six F/T sensors (joint feedback of
-# the sensor's fixed link) are logged; ContactWrenchEstimator (a pure force at r_forearm) runs on
-# them and its force is compared with the one of Bullet's contact manifolds between the robot and
-# the box (only the forearm touches it): wrench_estimation_rms_error from 1 s after the first
-# contact, plot wrench_estimation.png.
+# and the forearm presses on the box. The six F/T sensors' readings (simulated from Bullet's
+# state: Newton-Euler over the links beyond each sensor, not Bullet 3.24's wrong joint feedback)
+# are logged; ContactWrenchEstimator (a pure force at r_forearm) runs on them and its force is
+# compared with the one of Bullet's contact manifolds between the robot and the box (only the
+# forearm touches it): wrench_estimation_rms_error from 1 s after the first contact (0.022 N,
+# docs/results.md H4), plot wrench_estimation.png.
 # Run:  build/bin/hierarch sandbox run sandbox/scenarios/h4_forearm_press.yaml
 name: h4_forearm_press
 controller: h4_controller.yaml

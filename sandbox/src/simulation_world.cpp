@@ -13,6 +13,24 @@ namespace hierarch::sandbox {
 namespace {
 
 btVector3 toBullet(const Vector3& x) { return btVector3(x.x(), x.y(), x.z()); }
+Vector3 fromBullet(const btVector3& x) { return Vector3(x.x(), x.y(), x.z()); }
+Matrix3 fromBullet(const btMatrix3x3& r) {
+  Matrix3 m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m(i, j) = r[i][j];
+  return m;
+}
+
+// Force (world axes) of one manifold point's last solve on the robot: the
+// solver applies the impulses along the normal on B and the friction
+// directions to body A (and their opposite to B).
+Vector3 contactForceOnRobot(const btManifoldPoint& pt, bool robot_on_a, double period) {
+  const double sign = robot_on_a ? 1.0 : -1.0;
+  const btVector3 impulse = pt.m_normalWorldOnB * pt.getAppliedImpulse() +
+                            pt.m_lateralFrictionDir1 * pt.m_appliedImpulseLateral1 +
+                            pt.m_lateralFrictionDir2 * pt.m_appliedImpulseLateral2;
+  return sign / period * fromBullet(impulse);
+}
 
 BulletMultiBody buildRobot(const Model& model, const std::string& urdf_path) {
   if (sizeof(btScalar) != 8)
@@ -138,6 +156,7 @@ void SimulationWorld::setTorques(const VectorX& tau) { tau_ = tau; }
 
 void SimulationWorld::step() {
   btMultiBody& mb = *robot_.multibody;
+  if (!ft_sensors_.empty()) linkVelocities(omega_before_, vel_before_);
   mb.clearForcesAndTorques();
   mapping_.addActuatedTorques(mb, tau_);
   for (Object& o : objects_)
@@ -147,12 +166,14 @@ void SimulationWorld::step() {
   world_->stepSimulation(options_.period, 0, options_.period);
   syncKinematics();
   time_ += options_.period;
+  if (!ft_sensors_.empty()) updateFtReadings();
 }
 
-// Calls visit(point, robot_on_a) for every touching point (distance within the
-// manifold's processing threshold) between a robot link — `robot_link`, or any
-// with kAllLinks — and `object` (nullptr: any other collider); robot_on_a tells
-// which side of the manifold the robot is on.
+// Calls visit(point, robot_on_a, link) for every touching point (distance
+// within the manifold's processing threshold) between a robot link — `robot_link`,
+// or any with kAllLinks — and `object` (nullptr: any other collider); robot_on_a
+// tells which side of the manifold the robot is on, link is the robot's Bullet
+// link (-1 the base).
 template <typename Visit>
 void SimulationWorld::forEachRobotContact(int robot_link, const btCollisionObject* object, Visit&& visit) const {
   const auto is_robot = [&](const btCollisionObject* c) {
@@ -160,6 +181,7 @@ void SimulationWorld::forEachRobotContact(int robot_link, const btCollisionObjec
     return link != nullptr && link->m_multiBody == robot_.multibody.get() &&
            (robot_link == kAllLinks || link->m_link == robot_link);
   };
+  const auto link_of = [](const btCollisionObject* c) { return btMultiBodyLinkCollider::upcast(c)->m_link; };
   for (int m = 0; m < dispatcher_->getNumManifolds(); ++m) {
     const btPersistentManifold* manifold = dispatcher_->getManifoldByIndexInternal(m);
     const btCollisionObject* a = manifold->getBody0();
@@ -179,9 +201,10 @@ void SimulationWorld::forEachRobotContact(int robot_link, const btCollisionObjec
     } else {
       continue;
     }
+    const int link = link_of(robot_on_a ? a : b);
     for (int p = 0; p < manifold->getNumContacts(); ++p) {
       const btManifoldPoint& pt = manifold->getContactPoint(p);
-      if (pt.getDistance() <= manifold->getContactProcessingThreshold()) visit(pt, robot_on_a);
+      if (pt.getDistance() <= manifold->getContactProcessingThreshold()) visit(pt, robot_on_a, link);
     }
   }
 }
@@ -190,7 +213,7 @@ double SimulationWorld::normalContactForce(int robot_link, int object) const {
   const btCollisionObject* target = objects_[object].collider;
   if (target == nullptr) return 0.0;
   double total = 0.0;
-  forEachRobotContact(robot_link, target, [&](const btManifoldPoint& pt, bool) {
+  forEachRobotContact(robot_link, target, [&](const btManifoldPoint& pt, bool, int) {
     total += pt.getAppliedImpulse() / options_.period;
   });
   return total;
@@ -201,14 +224,8 @@ Vector3 SimulationWorld::contactForce(int robot_link, int object, Vector3* centr
   Vector3 total = Vector3::Zero(), weighted = Vector3::Zero();
   double weight = 0.0;
   if (target != nullptr) {
-    forEachRobotContact(robot_link, target, [&](const btManifoldPoint& pt, bool robot_on_a) {
-      // The solver applies the impulses along the normal on B and the
-      // friction directions to body A (and their opposite to B).
-      const double sign = robot_on_a ? 1.0 : -1.0;
-      const btVector3 impulse = pt.m_normalWorldOnB * pt.getAppliedImpulse() +
-                                pt.m_lateralFrictionDir1 * pt.m_appliedImpulseLateral1 +
-                                pt.m_lateralFrictionDir2 * pt.m_appliedImpulseLateral2;
-      total += sign / options_.period * Vector3(impulse.x(), impulse.y(), impulse.z());
+    forEachRobotContact(robot_link, target, [&](const btManifoldPoint& pt, bool robot_on_a, int) {
+      total += contactForceOnRobot(pt, robot_on_a, options_.period);
       const btVector3& at = robot_on_a ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB();
       const double w = pt.getAppliedImpulse();
       weighted += w * Vector3(at.x(), at.y(), at.z());
@@ -225,27 +242,107 @@ int SimulationWorld::addFtSensor(const std::string& fixed_joint) {
     throw ModelError("F/T sensor '" + fixed_joint + "': not a fixed joint of the robot's URDF");
   for (const FtSensorLink& f : ft_sensors_)
     if (f.joint == fixed_joint) throw std::invalid_argument("F/T sensor '" + fixed_joint + "' added twice");
+  btMultiBody& mb = *robot_.multibody;
+  const int n = mb.getNumLinks();
   FtSensorLink f;
   f.joint = fixed_joint;
   f.link = it->second;
+  // The sub-tree beyond the sensor: the child link and every link whose
+  // parent chain reaches it.
+  f.in_subtree.assign(n, 0);
+  for (int l = 0; l < n; ++l) {
+    int up = l;
+    while (up >= 0 && up != f.link) up = mb.getParent(up);
+    if (up == f.link) {
+      f.in_subtree[l] = 1;
+      f.links.push_back(l);
+    }
+  }
+  // Bullet's feedback, kept for bulletJointFeedback() (diagnosis).
   f.feedback = std::make_unique<btMultiBodyJointFeedback>();
   f.feedback->m_reactionForces.setZero();
-  robot_.multibody->getLink(f.link).m_jointFeedback = f.feedback.get();
+  mb.getLink(f.link).m_jointFeedback = f.feedback.get();
   ft_sensors_.push_back(std::move(f));
+  local_omega_.resize(n + 1);
+  local_vel_.resize(n + 1);
+  for (std::vector<Vector3>* v : {&omega_before_, &vel_before_, &omega_after_, &vel_after_})
+    v->assign(n + 1, Vector3::Zero());
   return numFtSensors() - 1;
 }
 
-Vector6 SimulationWorld::ftReading(int sensor) const {
-  // Bullet (gJointFeedbackInWorldSpace and gJointFeedbackInJointFrame off):
+void SimulationWorld::linkVelocities(std::vector<Vector3>& omega, std::vector<Vector3>& vel) {
+  // compTreeLinkVelocities: angular velocity and linear velocity of the
+  // Bullet link frame origin (its centre of mass), in the link's axes.
+  const btMultiBody& mb = *robot_.multibody;
+  mb.compTreeLinkVelocities(&local_omega_[0], &local_vel_[0]);
+  omega[0] = fromBullet(mb.getBaseOmega());
+  vel[0] = fromBullet(mb.getBaseVel());
+  for (int l = 0; l < mb.getNumLinks(); ++l) {
+    const btMatrix3x3& world_R_link = mb.getLink(l).m_cachedWorldTransform.getBasis();
+    omega[l + 1] = fromBullet(world_R_link * local_omega_[l + 1]);
+    vel[l + 1] = fromBullet(world_R_link * local_vel_[l + 1]);
+  }
+}
+
+// Newton–Euler over each sensor's sub-tree with Bullet's state after the step
+// (see ftReading). The velocities before the step were taken at its start, so
+// (after − before) / period is the change Bullet made over this step,
+// contact impulses included; they and the contact impulses of the same solve
+// balance each other.
+void SimulationWorld::updateFtReadings() {
+  const btMultiBody& mb = *robot_.multibody;
+  linkVelocities(omega_after_, vel_after_);
+  const Vector3 gravity = fromBullet(world_->getGravity());
+  const double inv_dt = 1.0 / options_.period;
+  for (FtSensorLink& f : ft_sensors_) {
+    f.world_M_sensor = mapping_.urdfLinkPose(mb, f.link);
+    const Vector3& o = f.world_M_sensor.translation;
+    f.force_world.setZero();
+    f.moment_world.setZero();
+    for (const int l : f.links) {
+      const btTransform& world_M_link = mb.getLink(l).m_cachedWorldTransform;
+      const Matrix3 r = fromBullet(world_M_link.getBasis());
+      const Vector3 c = fromBullet(world_M_link.getOrigin());
+      const Vector3& w = omega_after_[l + 1];
+      const Vector3 a = (vel_after_[l + 1] - vel_before_[l + 1]) * inv_dt;
+      const Vector3 alpha = (w - omega_before_[l + 1]) * inv_dt;
+      const Matrix3 inertia = r * fromBullet(mb.getLinkInertia(l)).asDiagonal() * r.transpose();
+      const Vector3 force = mb.getLinkMass(l) * (a - gravity);
+      f.force_world += force;
+      f.moment_world += inertia * alpha + w.cross(inertia * w) + (c - o).cross(force);
+    }
+  }
+  forEachRobotContact(kAllLinks, nullptr, [&](const btManifoldPoint& pt, bool robot_on_a, int link) {
+    if (link < 0) return;  // the base is beyond no sensor
+    bool first = true;
+    Vector3 fc = Vector3::Zero(), p = Vector3::Zero();
+    for (FtSensorLink& f : ft_sensors_) {
+      if (!f.in_subtree[link]) continue;
+      if (first) {
+        fc = contactForceOnRobot(pt, robot_on_a, options_.period);
+        p = fromBullet(robot_on_a ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB());
+        first = false;
+      }
+      f.force_world -= fc;
+      f.moment_world -= (p - f.world_M_sensor.translation).cross(fc);
+    }
+  });
+  for (FtSensorLink& f : ft_sensors_) {
+    const Matrix3& world_R_sensor = f.world_M_sensor.rotation;
+    f.reading << world_R_sensor.transpose() * f.force_world, world_R_sensor.transpose() * f.moment_world;
+  }
+}
+
+Vector6 SimulationWorld::bulletJointFeedback(int sensor) const {
+  // Bullet (m_jointFeedbackInWorldSpace and m_jointFeedbackInJointFrame off):
   // I^A a + p^A of the child link, the spatial force its joint transmits to
   // the child's sub-tree, m_topVec the force and m_bottomVec the moment about
   // the Bullet link frame (centre of mass, principal axes), in its axes.
   const FtSensorLink& f = ft_sensors_[sensor];
   const btSpatialForceVector& r = f.feedback->m_reactionForces;
   const Transform& urdf_M_bullet = robot_.urdf_M_bullet[f.link + 1];
-  const Vector3 force = urdf_M_bullet.rotation * Vector3(r.m_topVec.x(), r.m_topVec.y(), r.m_topVec.z());
-  const Vector3 moment = urdf_M_bullet.rotation * Vector3(r.m_bottomVec.x(), r.m_bottomVec.y(), r.m_bottomVec.z()) +
-                         urdf_M_bullet.translation.cross(force);
+  const Vector3 force = urdf_M_bullet.rotation * fromBullet(r.m_topVec);
+  const Vector3 moment = urdf_M_bullet.rotation * fromBullet(r.m_bottomVec) + urdf_M_bullet.translation.cross(force);
   Vector6 w;
   w << force, moment;
   return w;
@@ -254,7 +351,7 @@ Vector6 SimulationWorld::ftReading(int sensor) const {
 double SimulationWorld::linkCenterOfPressure(int robot_link, Vector3& cop) const {
   double total = 0.0;
   Vector3 moment = Vector3::Zero();
-  forEachRobotContact(robot_link, nullptr, [&](const btManifoldPoint& pt, bool robot_on_a) {
+  forEachRobotContact(robot_link, nullptr, [&](const btManifoldPoint& pt, bool robot_on_a, int) {
     const double f = pt.getAppliedImpulse() / options_.period;
     const btVector3& x = robot_on_a ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB();
     total += f;
@@ -266,7 +363,7 @@ double SimulationWorld::linkCenterOfPressure(int robot_link, Vector3& cop) const
 
 int SimulationWorld::robotContactPoints() const {
   int count = 0;
-  forEachRobotContact(kAllLinks, nullptr, [&](const btManifoldPoint&, bool) { ++count; });
+  forEachRobotContact(kAllLinks, nullptr, [&](const btManifoldPoint&, bool, int) { ++count; });
   return count;
 }
 

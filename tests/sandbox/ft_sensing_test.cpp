@@ -1,19 +1,20 @@
-// H4: Bullet's F/T readings (SimulationWorld::addFtSensor, joint feedback of
-// the sensor's fixed link) on humanoid32 with a fixed base and gravity. The
-// right arm is held by a joint PD plus gravity compensation, first free, then
-// pressing its forearm down on a static box:
+// H4: F/T readings in Bullet (SimulationWorld::addFtSensor / ftReading) on
+// humanoid32 with a fixed base and gravity. The right arm is held by a joint
+// PD plus gravity compensation, first free, then pressing its forearm down on
+// a static box:
 //  (a) free and at rest, every sensor reads the gravity wrench of the part
 //      below it, the SDK's prediction (the joint wrench of rnea(q, 0, 0));
-//  (b) pressing, ContactWrenchEstimator (a pure force at r_forearm) fed with
-//      the Bullet readings recovers the force Bullet's contact manifolds
-//      report between the forearm link and the box.
-// WORK IN PROGRESS (H4, issue 6 open): DISABLED. Free arm at rest, Bullet reads
-// r_arm f_z 17.64 N vs 10.48 N predicted, l_arm 11.13 vs 10.48, legs 42.30 vs
-// 40.67. Likely cause: the known defect of btMultiBody's joint feedback with
-// torque-controlled joints (bullet3 issues #2966, #4451, #4604: readings off,
-// applied joint torques counted twice), fixed upstream by bullet3 PR #4583
-// (2024), after the Debian package's 3.24. To check first with zero joint
-// torques on a single fixed-joint chain.
+//  (b) released limp, the first step agrees with Bullet's joint feedback
+//      (the one case where Bullet 3.24's feedback is right);
+//  (c) pressing, ContactWrenchEstimator (a pure force at r_forearm) fed with
+//      the readings recovers the force Bullet's contact manifolds report
+//      between the forearm link and the box, at rest and through the impact;
+//  (d) the h4_forearm_press scenario's wrench_estimation_rms_error.
+// The readings are SimulationWorld's simulated sensor (Newton–Euler over the
+// Bullet links beyond the sensor, docs/estimation.md §5), not Bullet's joint
+// feedback: Bullet 3.24 counts the joint torques and velocity terms twice in
+// it (tests/sandbox/bullet_joint_feedback_test.cpp). At rest the feedback read
+// r_arm f_z 17.64 N for 10.48 N; it is printed beside the reading for the record.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -79,7 +80,7 @@ struct Rig {
   }
 };
 
-TEST(FtSensing, DISABLED_FreeArmAtRestReadsTheGravityWrenchOfEachSubTree) {
+TEST(FtSensing, FreeArmAtRestReadsTheGravityWrenchOfEachSubTree) {
   Rig rig;
   for (int i = 0; i < 1000; ++i) rig.step();
   const Matrix6X bullet = rig.readings();
@@ -93,6 +94,9 @@ TEST(FtSensing, DISABLED_FreeArmAtRestReadsTheGravityWrenchOfEachSubTree) {
                 trees.sensors()[k].joint.c_str(), bullet(0, k), bullet(1, k), bullet(2, k), bullet(3, k),
                 bullet(4, k), bullet(5, k), predicted[0], predicted[1], predicted[2], predicted[3], predicted[4],
                 predicted[5]);
+    const Vector6 feedback = rig.world.bulletJointFeedback(k);
+    std::printf("%-16s Bullet's joint feedback f=(%.6f %.6f %.6f) m=(%.6f %.6f %.6f)\n", "", feedback[0],
+                feedback[1], feedback[2], feedback[3], feedback[4], feedback[5]);
     worst_force = std::max(worst_force, e.head<3>().norm());
     worst_moment = std::max(worst_moment, e.tail<3>().norm());
   }
@@ -102,10 +106,30 @@ TEST(FtSensing, DISABLED_FreeArmAtRestReadsTheGravityWrenchOfEachSubTree) {
   EXPECT_LE(worst_moment, 1e-6);
 }
 
-TEST(FtSensing, DISABLED_EstimatedForearmForceMatchesBulletsContactForce) {
+// Where Bullet's feedback is right (the first step from rest with zero joint
+// torques and no contact: its second pass then adds the response to nothing
+// but the O(dt) velocities of the first), the simulated sensor agrees with it
+// in dynamics: the robot falls limp, links accelerating at up to ~g.
+TEST(FtSensing, LimpReleaseFirstStepAgreesWithBulletsFeedback) {
   Rig rig;
-  // A narrow static box under the middle of the forearm (r_forearm), 1 mm below
-  // its cylinder (radius 0.022 m), centred on the frame along the forearm.
+  rig.world.setTorques(VectorX::Zero(rig.model.numActuated()));
+  rig.world.step();
+  double worst = 0.0, largest = 0.0;
+  for (int k = 0; k < rig.world.numFtSensors(); ++k) {
+    const Vector6 ours = rig.world.ftReading(k), bullet = rig.world.bulletJointFeedback(k);
+    std::printf("%-16s reading f=(%.6f %.6f %.6f) m=(%.6f %.6f %.6f)\n%-16s feedback f=(%.6f %.6f %.6f) m=(%.6f %.6f %.6f)\n",
+                rig.world.ftSensorJoint(k).c_str(), ours[0], ours[1], ours[2], ours[3], ours[4], ours[5], "",
+                bullet[0], bullet[1], bullet[2], bullet[3], bullet[4], bullet[5]);
+    worst = std::max(worst, (ours - bullet).norm());
+    largest = std::max(largest, bullet.norm());
+  }
+  std::printf("limp release, first step: worst |reading - feedback| %.3e (largest |feedback| %.3f)\n", worst, largest);
+  EXPECT_LE(worst, 1e-3 * largest);
+}
+
+// A narrow static box under the middle of the forearm (r_forearm), 1 mm below
+// its cylinder (radius 0.022 m), centred on the frame along the forearm.
+int addBoxUnderTheForearm(Rig& rig) {
   forwardKinematics(rig.model, rig.data, rig.state.q);
   const Vector3 p = rig.data.oMf[rig.model.frameIndex("r_forearm")].translation;
   SceneObjectSpec box;
@@ -113,7 +137,12 @@ TEST(FtSensing, DISABLED_EstimatedForearmForceMatchesBulletsContactForce) {
   box.name = "box";
   box.size = Vector3(0.02, 0.08, 0.04);
   box.pose = Transform(Matrix3::Identity(), p - Vector3(0, 0, 0.022 + 0.001 + box.size.z() / 2));
-  const int object = rig.world.addObject(box);
+  return rig.world.addObject(box);
+}
+
+TEST(FtSensing, EstimatedForearmForceMatchesBulletsContactForce) {
+  Rig rig;
+  const int object = addBoxUnderTheForearm(rig);
   const int forearm = rig.world.robotLink("r_forearm_link");
   for (int i = 0; i < 500; ++i) rig.step();
   EXPECT_EQ(rig.world.contactForce(SimulationWorld::kAllLinks, object).norm(), 0.0);
@@ -153,12 +182,59 @@ TEST(FtSensing, DISABLED_EstimatedForearmForceMatchesBulletsContactForce) {
               mean_centroid_offset.y(), mean_centroid_offset.z());
   EXPECT_GT(mean_force, 5.0);
   EXPECT_LE(worst_total_gap, 1e-9);  // only the forearm touches the box
-  EXPECT_LE(rms, 0.02 * mean_force);
+  // Measured: 2.9e-3 N rms on 47.4 N (6.1e-5): the estimator's pure force at
+  // the r_forearm origin against Bullet's contact points 9 mm along the
+  // forearm from it. A frame, sign or lever-arm error would be newtons.
+  EXPECT_LE(rms, 1e-3 * mean_force);
+}
+
+// In motion and at the impact: the estimator fed with the readings and the
+// measured joint accelerations (finite differences of Bullet's joint
+// velocities) recovers Bullet's contact force while the forearm comes down,
+// hits the box and settles — the simulated sensors hold in dynamics with
+// contact, not only at rest.
+TEST(FtSensing, DuringTheImpactTheEstimateFollowsBulletsContactForce) {
+  Rig rig;
+  const int object = addBoxUnderTheForearm(rig);
+  for (int i = 0; i < 500; ++i) rig.step();
+  rig.target[rig.idx("r_elbow")] -= 0.3;
+  ContactWrenchEstimator estimator(rig.model, test::humanoidSensorJoints(), {{"r_forearm", ContactType::Force}});
+  const VectorX zero = VectorX::Zero(rig.model.nv);
+  VectorX v_before(rig.model.nv), qdd(rig.model.nv);
+  double sum_sq = 0.0, sum_sq_static = 0.0, sum_force = 0.0, peak = 0.0, worst = 0.0;
+  int n = 0;
+  for (int i = 0; i < 600; ++i) {
+    v_before = rig.state.v;
+    rig.step();
+    const Vector3 bullet = rig.world.contactForce(SimulationWorld::kAllLinks, object);
+    if (bullet.norm() == 0.0) continue;
+    qdd = (rig.state.v - v_before) / rig.world.period();
+    forwardKinematics(rig.model, rig.data, rig.state.q);
+    const Matrix3& r = rig.data.oMf[rig.model.frameIndex("r_forearm")].rotation;
+    estimator.estimate(rig.state.q, rig.state.v, qdd, rig.readings());
+    const double e = (r * estimator.contactWrench(0).head<3>() - bullet).norm();
+    estimator.estimate(rig.state.q, rig.state.v, zero, rig.readings());
+    const double e_static = (r * estimator.contactWrench(0).head<3>() - bullet).norm();
+    sum_sq += e * e;
+    sum_sq_static += e_static * e_static;
+    sum_force += bullet.norm();
+    peak = std::max(peak, bullet.norm());
+    worst = std::max(worst, e);
+    ++n;
+  }
+  ASSERT_GT(n, 100);
+  const double rms = std::sqrt(sum_sq / n), rms_static = std::sqrt(sum_sq_static / n);
+  std::printf("impact: %d contact steps, mean |F| %.3f N, peak %.3f N; rms error %.4e N with the measured qdd "
+              "(worst %.4e), %.4e N with qdd = 0\n",
+              n, sum_force / n, peak, rms, worst, rms_static);
+  // Measured: 593 contact steps, peak 125 N, mean 47.6 N: 5.1e-3 N rms
+  // (worst 0.088 N at the impact) with the measured qdd, 3.9 N with qdd = 0.
+  EXPECT_LE(rms, 0.02);
 }
 
 // The scenario of the same run under the GHC controller (elbow task above a
 // whole-body posture): the F/T columns are logged and the metric is there.
-TEST(FtSensing, DISABLED_ForearmPressScenarioReportsTheEstimationError) {
+TEST(FtSensing, ForearmPressScenarioReportsTheEstimationError) {
   sandbox::RunOptions options;
   options.plots = false;
   options.out_dir = (std::filesystem::temp_directory_path() / "hierarch_h4_forearm_press").string();
@@ -166,7 +242,12 @@ TEST(FtSensing, DISABLED_ForearmPressScenarioReportsTheEstimationError) {
   EXPECT_EQ(r.failed_steps, 0) << r.first_failure;
   ASSERT_TRUE(r.metrics.has_wrench_estimation);
   std::printf("scenario: wrench_estimation_rms_error %.4e N\n", r.metrics.wrench_estimation_rms_error);
-  EXPECT_LE(r.metrics.wrench_estimation_rms_error, 0.5);
+  // Measured: 0.0219 N from 1 s after the first contact (1.18 s) to 4 s, on a
+  // press of 20.5 N; at rest from 2.5 s 0.0217 N, the bias of the contact
+  // point 9 mm along the forearm from the estimator's point; the rest is the
+  // q̈ = 0 assumption while the elbow target ramps (1–2 s). 0.1 N = 0.5 % of
+  // the press leaves a 4.5x margin and fails on any frame or sign error.
+  EXPECT_LE(r.metrics.wrench_estimation_rms_error, 0.1);
   std::ifstream csv(r.log_csv);
   std::string header;
   std::getline(csv, header);

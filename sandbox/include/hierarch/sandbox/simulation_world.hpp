@@ -78,11 +78,10 @@ class SimulationWorld {
   /// the origin when there is no force.
   Vector3 contactForce(int robot_link, int object, Vector3* centroid = nullptr) const;
 
-  /// Six-axis F/T sensor at a URDF fixed joint (docs/estimation.md): Bullet's
-  /// joint feedback (btMultiBodyJointFeedback, as pybullet's
-  /// enableJointForceTorqueSensor) on the joint's child link. Returns its
-  /// index. Throws ModelError when the name is not a fixed joint of the URDF,
-  /// std::invalid_argument when it is added twice. Call before stepping.
+  /// Six-axis F/T sensor at a URDF fixed joint (docs/estimation.md §5).
+  /// Returns its index. Throws ModelError when the name is not a fixed joint
+  /// of the URDF, std::invalid_argument when it is added twice. Call before
+  /// stepping (it allocates; step() does not).
   int addFtSensor(const std::string& fixed_joint);
   int numFtSensors() const { return static_cast<int>(ft_sensors_.size()); }
   const std::string& ftSensorJoint(int sensor) const { return ft_sensors_[sensor].joint; }
@@ -90,7 +89,25 @@ class SimulationWorld {
   /// side exerts on the child side, moment about the sensor frame origin (the
   /// child link's URDF frame), in its axes — ContactWrenchEstimator's
   /// convention. Zero before the first step.
-  Vector6 ftReading(int sensor) const;
+  ///
+  /// A simulated sensor computed from Bullet's own state, not from Bullet's
+  /// joint feedback (wrong in Bullet 3.24, see bulletJointFeedback): the
+  /// Newton–Euler balance of every Bullet link beyond the sensor (the
+  /// child link and all its descendants, further sensors included), with
+  /// Bullet's link masses and principal inertias, poses and velocities after
+  /// the step, accelerations by finite differences of Bullet's link
+  /// velocities over the step, Bullet's gravity, and the contact forces of
+  /// the step's manifold points on those links (normal and friction impulses
+  /// / period, at the points), about the sensor origin o, then rotated into
+  /// the sensor axes:
+  ///   w = Σ_links [m (a − g); I α + ω × I ω + (c − o) × m (a − g)]
+  ///     − Σ_contacts [f_c; (p_c − o) × f_c].
+  Vector6 ftReading(int sensor) const { return ft_sensors_[sensor].reading; }
+  /// Bullet's own btMultiBodyJointFeedback of the sensor's fixed link after
+  /// the last step, in ftReading's conventions. For diagnosis only: Bullet
+  /// 3.24 adds a second articulated-body pass to it that counts the joint
+  /// torques and velocity terms again (tests/sandbox/bullet_joint_feedback_test.cpp).
+  Vector6 bulletJointFeedback(int sensor) const;
 
   /// Total normal contact force on a robot link (all objects) and the centre
   /// of pressure of its contact points (world; unchanged when the force is 0).
@@ -127,10 +144,22 @@ class SimulationWorld {
   std::vector<Object> objects_;
   struct FtSensorLink {
     std::string joint;
-    int link = -1;
+    int link = -1;                 ///< Bullet link of the sensor's child (the sensor frame's link)
+    std::vector<int> links;        ///< that link and all its descendants
+    std::vector<char> in_subtree;  ///< per Bullet link: one of `links`
     std::unique_ptr<btMultiBodyJointFeedback> feedback;
+    Vector6 reading = Vector6::Zero();
+    // Scratch of updateFtReadings: the sensor frame's pose, the sub-tree's
+    // wrench in world axes about the sensor origin.
+    Transform world_M_sensor;
+    Vector3 force_world = Vector3::Zero(), moment_world = Vector3::Zero();
   };
   std::vector<FtSensorLink> ft_sensors_;
+  /// World angular and COM linear velocities of every Bullet link (index + 1, 0 = base).
+  void linkVelocities(std::vector<Vector3>& omega, std::vector<Vector3>& vel);
+  void updateFtReadings();
+  btAlignedObjectArray<btVector3> local_omega_, local_vel_;  ///< compTreeLinkVelocities' output
+  std::vector<Vector3> omega_before_, vel_before_, omega_after_, vel_after_;
   VectorX tau_;
   double time_ = 0.0;
 };
