@@ -109,11 +109,13 @@ add_dependencies(ghc_no_allocation_test hierarch_plugin_tasks hierarch_plugin_co
 target_compile_definitions(ghc_no_allocation_test PRIVATE HIERARCH_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/sandbox/configs")
 
 # Bullet sandbox (issue 5): scenario parsing, the spring table, a short K1 run.
-foreach(sandbox_test scenario_parsing_test spring_table_test k1_run_test kuka_scenarios_test balance_scenarios_test)
+foreach(sandbox_test scenario_parsing_test spring_table_test k1_run_test kuka_scenarios_test balance_scenarios_test
+    table_push_scenarios_test)
   hierarch_test(${sandbox_test} sandbox/${sandbox_test}.cpp)
   target_compile_definitions(${sandbox_test} PRIVATE HIERARCH_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/sandbox/scenarios")
   add_dependencies(${sandbox_test} hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_ghc
-                   hierarch_plugin_solver_hqp hierarch_plugin_solver_weighted hierarch_plugin_solver_tsid)
+                   hierarch_plugin_solver_hqp hierarch_plugin_solver_weighted hierarch_plugin_solver_tsid
+                   hierarch_plugin_solver_ghc_quasistatic)
 endforeach()
 # CoM rms error bounds (m), measured in docs/results.md (H2 / H3).
 target_compile_definitions(balance_scenarios_test PRIVATE COM_RMS_BOUND=1e-3   # measured 1.3e-4 m (H2a)

@@ -32,9 +32,6 @@ ForceTaskFeedback::ForceTaskFeedback(const Scenario& scenario, Controller& contr
     for (int k = 0; k < controller.numTasks(); ++k) names.push_back(controller.task(k).name());
     if (index < 0)
       spec.node.failAt("task", "unknown task '" + spec.task + "'" + closestNameSuffix(spec.task, names));
-    if (controller.task(index).measurementSize() != 1)
-      spec.node.failAt("task", "task '" + spec.task + "' (type " + controller.task(index).type() +
-                                   ") takes no force measurement; use a task of type force");
     Channel c;
     c.task = spec.task;
     const std::string frame = spec.frame.empty() ? taskFrame(scenario.controller, spec.task) : spec.frame;
@@ -44,7 +41,16 @@ ForceTaskFeedback::ForceTaskFeedback(const Scenario& scenario, Controller& contr
     c.object = world.objectIndex(spec.object);
     if (c.object < 0)
       spec.node.failAt("object", "unknown scene object '" + spec.object + "'" + closestNameSuffix(spec.object, objects));
+    if (controller.task(index).measurementSize() != 1)
+      spec.node.failAt("task", "task '" + spec.task + "' (type " + controller.task(index).type() +
+                                   ") takes no force measurement; use a task of type force");
     c.settle = spec.settle;
+    // First-order low-pass y += a (x - y), a = dt / (tau + dt): Bullet's contact
+    // impulses jump by tens of N for single steps when contact points change.
+    c.smoothing = spec.filter > 0.0 ? dt_ / (spec.filter + dt_) : 1.0;
+    for (const std::string& name : spec.states)
+      for (std::size_t k = 0; k < scenario.states.size(); ++k)
+        if (scenario.states[k].name == name) c.states.push_back(static_cast<int>(k));
     c.col_force = log.addColumn("force_" + spec.task);
     c.col_ref = log.addColumn("force_ref_" + spec.task);
     c.col_state = log.addColumn("force_state_" + spec.task);
@@ -79,7 +85,7 @@ void ForceTaskFeedback::feed() {
 void ForceTaskFeedback::record(double t, double* row) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (Channel& c : channels_) {
-    c.measured[0] = world_.normalContactForce(c.link, c.object);
+    c.measured[0] += c.smoothing * (world_.normalContactForce(c.link, c.object) - c.measured[0]);
     const int index = controller_.taskIndex(c.task);
     const bool present = index >= 0;
     if (present && !c.present) c.added_at = t;
@@ -88,7 +94,9 @@ void ForceTaskFeedback::record(double t, double* row) {
     // the force task's error is F_ref - (the measurement fed before the update).
     const double ref = present ? c.fed + controller_.task(index).error()[0] : nan;
     int state = 0;
-    if (present) {
+    const bool counted =
+        c.states.empty() || std::find(c.states.begin(), c.states.end(), director_.currentState()) != c.states.end();
+    if (present && counted) {
       if (director_.isGhc()) {
         const PriorityMirror& a = director_.alphas();
         if (a.target(index, index) == 0.0 && a.value(index, index, t) == 0.0)

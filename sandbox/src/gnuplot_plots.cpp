@@ -115,16 +115,19 @@ PlotResult drawPlots(const PlotRequest& r) {
   // 6c. Force tasks: alphas of their pairs, measured force against its reference.
   if (!r.task_forces.empty()) {
     output("force_tasks.png");
-    gp << "set multiplot layout 2,1 title 'force tasks'\nset xlabel ''\nset ylabel 'alpha'\nset yrange [-0.05:1.05]\n";
+    gp << "set multiplot layout 2,1 title 'force tasks'\nset title 'alphas of the force tasks that change'\n"
+       << "set xlabel ''\nset ylabel 'alpha'\nset yrange [-0.05:1.05]\n";
     if (!r.force_alphas.empty())
       gp << "plot " << series(data, log, r.force_alphas) << "\n";
     else
       gp << "set label 1 'no alphas (not a GHC solver)' at graph 0.5,0.5 center\nplot NaN notitle\nunset label 1\n";
-    gp << "unset yrange\nset ylabel 'N'\nset xlabel 'time (s)'\nplot " << series(data, log, r.task_forces);
+    gp << "unset yrange\nset title 'measured force (low-passed) and reference'\nset ylabel 'N'\nset xlabel 'time (s)'\nplot "
+       << series(data, log, r.task_forces);
     for (const int c : r.task_force_references)
       gp << ", " << data << " using 1:" << c + 1 << " with lines dt 2 title " << quoted(title(log, c));
     gp << "\nunset multiplot\n";
   }
+  gp << "set title ''\n";
   // 7. Integrated |jerk|.
   if (r.jerk_integral >= 0) {
     output("jerk.png");
@@ -139,7 +142,7 @@ PlotResult drawPlots(const PlotRequest& r) {
     output("torque_norm.png");
     gp << "set title 'torque norm'\nset ylabel 'N m'\nplot " << series(data, log, {r.tau_norm}) << "\n";
     output("feet.png");
-    gp << "set multiplot layout 2,1 title 'feet'\nset ylabel 'CoP y, sole frame (m)'\nset xlabel ''\nplot "
+    gp << "set title ''\nset multiplot layout 2,1 title 'feet'\nset ylabel 'CoP y, sole frame (m)'\nset xlabel ''\nplot "
        << series(data, log, r.cop_y) << "\nset ylabel 'M_x (N m)'\nset xlabel 'time (s)'\nplot "
        << series(data, log, r.moment_x) << "\nunset multiplot\n";
   }

@@ -303,9 +303,19 @@ Scenario parseScenario(const ConfigNode& root) {
     spec.frame = f.get<std::string>("frame", "");
     spec.object = f.get<std::string>("object");
     spec.settle = positive(f, "settle", 0.3, true);
+    spec.filter = positive(f, "filter", 0.005, true);
+    if (f.has("states")) {
+      const ConfigNode list = f.child("states");
+      if (!list.isSequence()) f.failAt("states", "expected a list of state names");
+      for (const YAML::Node& n : list.yaml()) spec.states.push_back(n.as<std::string>());
+    }
     f.checkNoUnknownKeys();
     s.force_tasks.push_back(spec);
   }
+  for (const ForceTaskSpec& f : s.force_tasks)
+    for (const std::string& name : f.states)
+      if (std::none_of(s.states.begin(), s.states.end(), [&](const ScenarioState& x) { return x.name == name; }))
+        f.node.failAt("states", "unknown state '" + name + "'");
   for (const ConfigNode& f : root.sequence("feet", "foot")) {
     if (!f.isMap()) f.fail("a foot must be a map {frame, size: [x, y]}");
     FootSpec foot;

@@ -451,7 +451,9 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
     plot.task_errors = err_cols;
     for (const AlphaColumn& a : alpha_cols) {
       if (a.i != a.j) plot.alphas.push_back(a.col);
-      if (force_tasks.feeds(controller->task(a.i).name()) || force_tasks.feeds(controller->task(a.j).name()))
+      bool varies = false;
+      for (int r = 1; r < log.numRows() && !varies; ++r) varies = log.at(r, a.col) != log.at(0, a.col);
+      if (varies && (force_tasks.feeds(controller->task(a.i).name()) || force_tasks.feeds(controller->task(a.j).name())))
         plot.force_alphas.push_back(a.col);
     }
     plot.task_forces = force_tasks.forceColumns();

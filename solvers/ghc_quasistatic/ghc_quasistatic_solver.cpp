@@ -14,7 +14,7 @@
 // Then S^T tau + J_c^T w_c - g = sum_k P_k J_k^T w_k: the robot is driven as
 // if the projected task wrenches pushed its task frames, gravity compensated.
 //
-//   min  sum_k |w_k - w*_k|^2 + sum_wrench-tasks |A_w w_c - b_w|^2 + w_r |z|^2
+//   min  sum_k |w_k - w*_k|^2 + sum_wrench-tasks weight |A_w w_c - b_w|^2 + w_r |z|^2
 //   s.t. F_u(z) = 0                                  (floating base only)
 //        every constraint whose rows do not involve qdd (torque limits,
 //        friction cones, CoP, unilateral ...), with tau = F_a(z) substituted;
@@ -147,9 +147,11 @@ class GhcQuasiStaticSolver final : public HierarchySolver {
     problem_.g.head(nr_) = -2.0 * target_.head(nr_);
     for (int k = 0; k < nt_; ++k) {
       if (offset_[k] >= 0) continue;
+      const double weight = tasks[k]->weight();
+      if (!(weight > 0.0)) continue;
       const auto Aw = tasks[k]->matrix().rightCols(nw_);
-      problem_.H.bottomRightCorner(nw_, nw_).noalias() += 2.0 * Aw.transpose() * Aw;
-      problem_.g.tail(nw_).noalias() -= 2.0 * Aw.transpose() * tasks[k]->vector();
+      problem_.H.bottomRightCorner(nw_, nw_).noalias() += (2.0 * weight) * Aw.transpose() * Aw;
+      problem_.g.tail(nw_).noalias() -= (2.0 * weight) * Aw.transpose() * tasks[k]->vector();
     }
     // --- Root equilibrium: F_u(z) = 0 ---------------------------------------------
     for (int r = 0; r < n_eq_; ++r) {

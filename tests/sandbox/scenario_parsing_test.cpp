@@ -99,3 +99,20 @@ TEST(ScenarioParsing, BadTaskNamesAreFoundAgainstTheController) {
 }
 
 }  // namespace
+
+TEST(ScenarioParsing, ForceTaskEntriesAreChecked) {
+  // Structure: unknown states and keys at load time ...
+  std::string e = loadError("ft_state.yaml",
+                            "force_tasks:\n  - {task: elbow, object: floor, states: [press]}\nstates:\n  - name: idle\n");
+  EXPECT_NE(e.find("ft_state.yaml:3: "), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown state 'press'"), std::string::npos) << e;
+  e = loadError("ft_key.yaml", "force_tasks:\n  - {task: elbow, object: floor, setle: 1}\n");
+  EXPECT_NE(e.find("unknown key 'setle'"), std::string::npos) << e;
+  // ... names against the controller and the scene when run: a task without a force measurement.
+  e = runError("ft_task.yaml",
+               "duration: 1\nscene:\n  - {name: floor, type: plane}\nforce_tasks:\n  - {task: elbow, object: floor}\n");
+  EXPECT_NE(e.find("ft_task.yaml:6: "), std::string::npos) << e;
+  EXPECT_NE(e.find("takes no force measurement"), std::string::npos) << e;
+  e = runError("ft_object.yaml", "duration: 1\nforce_tasks:\n  - {task: elbow, frame: lwr_ee, object: flor}\n");
+  EXPECT_NE(e.find("unknown scene object 'flor'"), std::string::npos) << e;
+}

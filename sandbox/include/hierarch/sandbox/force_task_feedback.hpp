@@ -1,7 +1,8 @@
 #pragma once
 // Force tasks in closed loop (docs/sandbox.md, `force_tasks:`). Every period
 // the normal contact force Bullet produced between a robot frame's link and a
-// scene object during the last step is fed to a force task
+// scene object during the last step, low-passed (`filter`, the time constant
+// of a first-order filter, like an F/T sensor's), is fed to a force task
 // (Task::setMeasurement), logged (`force_<task>`, `force_ref_<task>`,
 // `force_state_<task>`) and scored. A task's periods are
 //   * engaged: GHC — inserted or being inserted (its alpha_ii heads to 0);
@@ -10,7 +11,9 @@
 //     after the end of the task's last alpha change (any alpha_ik, alpha_ki:
 //     insertion, priority rearrangement); other solvers: less than `settle` s
 //     after the task was added;
-//   * steady (state 2): engaged and past settling; 0 otherwise.
+//   * steady (state 2): engaged and past settling; 0 otherwise, and 0 outside
+//     the entry's `states` (e.g. only in the contact state, not while the
+//     force task is being lowered and deleted on release).
 // Metrics: force_rms_error = rms of F - F_ref over the steady periods of every
 // task, force_peak_error_after_transition = max |F - F_ref| over the settling
 // periods (the transient a rearrangement leaves).
@@ -51,6 +54,8 @@ class ForceTaskFeedback {
     std::string task;
     int link = -2, object = -1;
     double settle = 0.3;
+    double smoothing = 1.0;   ///< low-pass coefficient per period
+    std::vector<int> states;  ///< state-machine states in which the error counts (empty: all)
     int col_force = -1, col_ref = -1, col_state = -1;
     VectorX measured = VectorX::Zero(1);
     double fed = 0.0;  ///< the measurement given to the task before the last update

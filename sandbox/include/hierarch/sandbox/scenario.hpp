@@ -72,6 +72,9 @@ struct FootSpec {
 struct ForceTaskSpec {
   std::string task, frame, object;
   double settle = 0.3;  ///< s after a task's last alpha change before its error counts as steady
+  double filter = 0.005;  ///< time constant (s) of the first-order low-pass on Bullet's force (0: none)
+  /// `states`: the error counts only while the state machine is in one of these (empty: always).
+  std::vector<std::string> states;
   ConfigNode node;
 };
 

@@ -40,6 +40,8 @@ class ScenarioDirector {
   void finish(double t_end);
 
   bool isGhc() const { return ghc_; }
+  /// Index of the state machine's current state in Scenario::states (-1: no state machine).
+  int currentState() const { return state_; }
   const PriorityMirror& alphas() const { return mirror_; }
   /// Increases whenever tasks are added or removed (task indices change).
   int structureVersion() const { return structure_version_; }

@@ -1,0 +1,56 @@
+// Scenario H1 of issue 6 (Liu & Padois) in closed loop against Bullet:
+// humanoid32 standing, the hands pushing in turn with 30 N on a table on a
+// spring, under the quasi-static GHC, with the force tasks inserted and
+// raised above the hand position tasks on contact. 8.4 s: the right hand's
+// contact and release and the left hand's contact, for both hierarchy
+// rearrangement periods (0.08 s, 0.03 s).
+// Measured over the full 11 s (docs/results.md, H1): force rms error 0.97 N
+// (0.08 s) and 0.87 N (0.03 s) in steady contact, peaks after the
+// rearrangements 21.6 N and 22.4 N, foot slip 0.4 mm, CoM rms 3.1 mm, no fall.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+
+#include "hierarch/sandbox/simulation_runner.hpp"
+
+namespace {
+
+using hierarch::sandbox::RunResult;
+
+RunResult run(const std::string& scenario, double duration) {
+  hierarch::sandbox::RunOptions options;
+  options.plots = false;
+  options.duration = duration;
+  options.out_dir = (std::filesystem::temp_directory_path() / ("hierarch_" + scenario)).string();
+  return hierarch::sandbox::runScenario(std::string(HIERARCH_SCENARIOS_DIR) + "/" + scenario + ".yaml", options);
+}
+
+bool entered(const RunResult& r, const std::string& state) {
+  return std::any_of(r.events.begin(), r.events.end(),
+                     [&](const auto& e) { return e.text == "state '" + state + "'"; });
+}
+
+void expectPushesAndStands(const std::string& scenario) {
+  const RunResult r = run(scenario, 8.4);
+  const auto& m = r.metrics;
+  EXPECT_EQ(r.failed_steps, 0) << r.first_failure;
+  EXPECT_TRUE(entered(r, "rh_contact"));
+  EXPECT_TRUE(entered(r, "rh_release"));
+  EXPECT_TRUE(entered(r, "lh_contact"));
+  EXPECT_FALSE(m.fell);
+  EXPECT_LT(m.max_foot_slip, 2e-3);       // measured 0.4 mm
+  EXPECT_LT(m.com_rms_error, 6e-3);       // measured 3.1 mm (the CoM is moved 1 cm forward first)
+  ASSERT_TRUE(m.has_force_tasks);
+  EXPECT_GT(m.force_steady_time, 3.0);    // both hands reached steady contact (2.3 + 2.0 s)
+  EXPECT_LT(m.force_rms_error, 2.5);      // measured about 1 N on 30 N
+  EXPECT_GT(m.force_peak_error_after_transition, 5.0);  // the rearrangement's transient is seen ...
+  EXPECT_LT(m.force_peak_error_after_transition, 40.0); // ... and bounded (measured about 22 N)
+}
+
+TEST(TablePushH1, GradualRearrangementPushesWithThirtyNewtonsAndStands) { expectPushesAndStands("h1_table_push_t008"); }
+
+TEST(TablePushH1, FastRearrangementPushesWithThirtyNewtonsAndStands) { expectPushesAndStands("h1_table_push_t003"); }
+
+}  // namespace
