@@ -171,7 +171,7 @@ TEST(Controller, ConfigurationErrorsNameFileLineAndKey) {
   m = errorOf(kukaConfig("  - {name: ee, type: cartesain, frame: lwr_ee}\n", eom));
   EXPECT_NE(m.find("test.yaml:5: task 'ee': key 'type'"), std::string::npos) << m;
   EXPECT_NE(m.find("unknown task type 'cartesain' (did you mean 'cartesian'?)"), std::string::npos) << m;
-  EXPECT_NE(m.find("known task types: cartesian, com, momentum, posture, wrench"), std::string::npos) << m;
+  EXPECT_NE(m.find("known task types: cartesian, com, force, momentum, posture, wrench"), std::string::npos) << m;
   m = errorOf(kukaConfig(good_tasks + good_tasks, eom));
   EXPECT_NE(m.find("duplicate task name 'ee'"), std::string::npos) << m;
   m = errorOf(kukaConfig(good_tasks, eom, "hqq"));
