@@ -10,7 +10,6 @@
 #include <Eigen/Geometry>
 
 #include "hierarch/model/frame_jacobian.hpp"
-#include "hierarch/model/model_error.hpp"
 #include "hierarch/spatial/lie_group.hpp"
 #include "task_factories.hpp"
 
@@ -34,12 +33,7 @@ class CartesianTask final : public MotionTask {
   CartesianTask(const TaskSetup& setup, Mode mode)
       : MotionTask(setup, dimensionOf(mode)), mode_(mode), jacobian6_(6, setup.model.nv) {
     const ConfigNode& c = setup.config;
-    const std::string frame = c.get<std::string>("frame");
-    try {
-      frame_ = setup.model.frameIndex(frame);
-    } catch (const ModelError& e) {
-      c.failAt("frame", e.what());
-    }
+    frame_ = frameOfTask(setup);
     const std::string axes = c.get<std::string>("axes", "world");
     if (axes != "world" && axes != "local") c.failAt("axes", "expected world or local, got '" + axes + "'");
     local_axes_ = axes == "local";

@@ -20,7 +20,6 @@
 #include <cmath>
 
 #include "hierarch/model/frame_jacobian.hpp"
-#include "hierarch/model/model_error.hpp"
 #include "task_factories.hpp"
 
 namespace hierarch::tasks {
@@ -30,12 +29,7 @@ class ForceTask final : public MotionTask {
  public:
   explicit ForceTask(const TaskSetup& setup) : MotionTask(setup, 1), jacobian6_(6, setup.model.nv) {
     const ConfigNode& c = setup.config;
-    const std::string frame = c.get<std::string>("frame");
-    try {
-      frame_ = setup.model.frameIndex(frame);
-    } catch (const ModelError& e) {
-      c.failAt("frame", e.what());
-    }
+    frame_ = frameOfTask(setup);
     const VectorX d = c.vector("direction", 3);
     if (!d.allFinite() || d.norm() < 1e-9) c.failAt("direction", "must be a non-zero vector [x y z]");
     direction_ = d.normalized();

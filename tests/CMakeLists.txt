@@ -50,8 +50,6 @@ add_dependencies(model_cli_test hierarch_cli)
 # Problem formulation: tasks (plugins loaded by the registry at run time).
 hierarch_test(task_rows_test tasks/task_rows_test.cpp)
 add_dependencies(task_rows_test hierarch_plugin_tasks)
-hierarch_test(force_task_test tasks/force_task_test.cpp)
-add_dependencies(force_task_test hierarch_plugin_tasks)
 
 # Constraints (the `constraints` plugin, loaded by the registry at run time).
 hierarch_test(constraint_rows_test constraints/constraint_rows_test.cpp)

@@ -7,19 +7,14 @@
 
 #include "hierarch/sandbox/lemniscate_trajectory.hpp"
 #include "hierarch/sandbox/simulation_runner.hpp"
+#include "support/scenario_run.hpp"
 
 namespace {
 
 using hierarch::Vector3;
 using hierarch::sandbox::RunResult;
 
-RunResult run(const std::string& scenario, double duration) {
-  hierarch::sandbox::RunOptions options;
-  options.plots = false;
-  options.duration = duration;
-  options.out_dir = (std::filesystem::temp_directory_path() / ("hierarch_" + scenario)).string();
-  return hierarch::sandbox::runScenario(std::string(HIERARCH_SCENARIOS_DIR) + "/" + scenario + ".yaml", options);
-}
+RunResult run(const std::string& scenario, double duration) { return hierarch::test::runShippedScenario(scenario, duration); }
 
 // The sinusoid trajectory: position, velocity and acceleration consistent.
 TEST(SinusoidTrajectory, DerivativesMatchFiniteDifferences) {

@@ -14,18 +14,13 @@
 #include <string>
 
 #include "hierarch/sandbox/simulation_runner.hpp"
+#include "support/scenario_run.hpp"
 
 namespace {
 
 using hierarch::sandbox::RunResult;
 
-RunResult run(const std::string& scenario, double duration) {
-  hierarch::sandbox::RunOptions options;
-  options.plots = false;
-  options.duration = duration;
-  options.out_dir = (std::filesystem::temp_directory_path() / ("hierarch_" + scenario)).string();
-  return hierarch::sandbox::runScenario(std::string(HIERARCH_SCENARIOS_DIR) + "/" + scenario + ".yaml", options);
-}
+RunResult run(const std::string& scenario, double duration) { return hierarch::test::runShippedScenario(scenario, duration); }
 
 bool entered(const RunResult& r, const std::string& state) {
   return std::any_of(r.events.begin(), r.events.end(),
