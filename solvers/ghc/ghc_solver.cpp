@@ -11,8 +11,9 @@
 // where A_k,q is the qdd block of task k's rows (for the shipped motion tasks
 // J_k on the selected axes, b_k = xdd*_k - Jdot_k v) and P_k the generalized
 // projector (generalized_projector.hpp). Wrench tasks have no qdd'_k: they act
-// on the wrench block directly. Task weights are not used (the paper's
-// Q_i = I). The solution returned is x = [qdd | tau | w].
+// on the wrench block directly, scaled by their weight (e.g. a small
+// regularisation of a sole's moments); motion tasks' weights are not used
+// (the paper's Q_i = I). The solution returned is x = [qdd | tau | w].
 //
 // Torque elimination. When every actuated torque tau_a is defined by an
 // equality row in which it is the only torque (the actuated rows of the
@@ -276,6 +277,8 @@ class GhcSolver final : public HierarchySolver {
   // A wrench task's rows over x, rewritten onto z like the constraints, added
   // to the objective (they act on w, and on qdd through tau if they involve tau).
   void addWrenchTask(const Task& t, bool eliminate, QpProblem& problem) {
+    const double weight = t.weight();
+    if (!(weight > 0.0)) return;
     const int m = t.dimension();
     const int nz = problem.numVariables();
     W_x_.topRows(m) = t.matrix();
@@ -287,8 +290,8 @@ class GhcSolver final : public HierarchySolver {
     } else {
       rewrite(W_x_.topRows(m), na_ + nw_, Wz);
     }
-    problem.H.noalias() += 2.0 * Wz.transpose() * Wz;
-    problem.g.noalias() -= 2.0 * Wz.transpose() * w_b_.head(m);
+    problem.H.noalias() += (2.0 * weight) * Wz.transpose() * Wz;
+    problem.g.noalias() -= (2.0 * weight) * Wz.transpose() * w_b_.head(m);
   }
 
   // rows [a_q | a_rest] over [qdd | rest]  ->  [a_q P_1 | ... | a_q P_m | a_rest] over z
