@@ -8,6 +8,7 @@ add_library(hierarch_sandbox SHARED
   src/spring_table.cpp
   src/simulation_world.cpp
   src/scenario_parser.cpp
+  src/robot_collider.cpp
   src/lemniscate_trajectory.cpp
   src/priority_mirror.cpp
   src/scenario_director.cpp

@@ -43,6 +43,28 @@ std::unique_ptr<btCollisionShape> primitive(const urdf::Geometry& geometry) {
   }
 }
 
+/// A collider for Bullet link l with `compound` as its shape, in `world`.
+void registerCollider(BulletMultiBody& bullet, BulletLinkColliders& out, btMultiBodyDynamicsWorld& world, int l,
+                      std::unique_ptr<btCompoundShape> compound, double friction) {
+  btMultiBody& mb = *bullet.multibody;
+  auto collider = std::make_unique<btMultiBodyLinkCollider>(&mb, l);
+  collider->setCollisionShape(compound.get());
+  collider->setFriction(friction);
+  const bool is_static = l < 0 && bullet.fixed_base;
+  if (is_static) collider->setCollisionFlags(collider->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
+  world.addCollisionObject(collider.get(),
+                           is_static ? int(btBroadphaseProxy::StaticFilter) : int(btBroadphaseProxy::DefaultFilter),
+                           is_static ? int(btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter)
+                                     : int(btBroadphaseProxy::AllFilter));
+  if (l < 0)
+    mb.setBaseCollider(collider.get());
+  else
+    mb.getLink(l).m_collider = collider.get();
+  out.shapes.push_back(std::move(compound));
+  out.colliders.push_back(std::move(collider));
+  out.links.push_back(l);
+}
+
 }  // namespace
 
 BulletLinkColliders attachLinkColliders(BulletMultiBody& bullet, const std::string& urdf_path,
@@ -78,24 +100,27 @@ BulletLinkColliders attachLinkColliders(BulletMultiBody& bullet, const std::stri
       out.shapes.push_back(std::move(shape));
     }
     if (compound->getNumChildShapes() == 0) continue;
-    auto collider = std::make_unique<btMultiBodyLinkCollider>(&mb, l);
-    collider->setCollisionShape(compound.get());
-    collider->setFriction(friction);
-    const bool is_static = l < 0 && bullet.fixed_base;
-    if (is_static) collider->setCollisionFlags(collider->getCollisionFlags() | btCollisionObject::CF_STATIC_OBJECT);
-    world.addCollisionObject(collider.get(),
-                             is_static ? int(btBroadphaseProxy::StaticFilter) : int(btBroadphaseProxy::DefaultFilter),
-                             is_static ? int(btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter)
-                                       : int(btBroadphaseProxy::AllFilter));
-    if (l < 0)
-      mb.setBaseCollider(collider.get());
-    else
-      mb.getLink(l).m_collider = collider.get();
-    out.shapes.push_back(std::move(compound));
-    out.colliders.push_back(std::move(collider));
-    out.links.push_back(l);
+    registerCollider(bullet, out, world, l, std::move(compound), friction);
   }
   return out;
+}
+
+void addLinkPrimitive(BulletMultiBody& bullet, BulletLinkColliders& colliders, btMultiBodyDynamicsWorld& world,
+                      int link, std::unique_ptr<btCollisionShape> shape, const Transform& link_M_shape,
+                      double friction) {
+  const btTransform placement = toBullet(bullet.urdf_M_bullet[link + 1].inverse() * link_M_shape);
+  btCollisionShape* raw = shape.get();
+  colliders.shapes.push_back(std::move(shape));
+  for (std::size_t i = 0; i < colliders.links.size(); ++i) {
+    if (colliders.links[i] != link) continue;
+    btMultiBodyLinkCollider& collider = *colliders.colliders[i];
+    static_cast<btCompoundShape*>(collider.getCollisionShape())->addChildShape(placement, raw);
+    world.updateSingleAabb(&collider);
+    return;
+  }
+  auto compound = std::make_unique<btCompoundShape>();
+  compound->addChildShape(placement, raw);
+  registerCollider(bullet, colliders, world, link, std::move(compound), friction);
 }
 
 }  // namespace hierarch::sandbox

@@ -307,18 +307,21 @@ Scenario parseScenario(const ConfigNode& root) {
     s.force_tasks.push_back(spec);
   }
   for (const ConfigNode& f : root.sequence("feet", "foot")) {
-    if (!f.isMap()) f.fail("a foot must be a map {frame, size: [x, y]}");
+    if (!f.isMap()) f.fail("a foot must be a map {frame, size: [x, y], center: [x, y]}");
     FootSpec foot;
     foot.node = f;
     foot.frame = f.get<std::string>("frame");
     const VectorX size = f.vector("size", 2);
     if (!(size[0] > 0.0 && size[1] > 0.0)) f.failAt("size", "must be positive");
     foot.size_x = size[0], foot.size_y = size[1];
+    const VectorX center = f.vector("center", 2, VectorX::Zero(2));
+    foot.center_x = center[0], foot.center_y = center[1];
     f.checkNoUnknownKeys();
     s.feet.push_back(foot);
   }
   s.com_task = root.get<std::string>("com_task", "com");
   s.tracked_frame = root.get<std::string>("ee_frame", "");
+  s.robot_colliders = parseRobotColliders(root);  // robot_collider.cpp
   root.checkNoUnknownKeys();
   return s;
 }

@@ -100,6 +100,15 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
                         "' declared twice");
     world.addObject(spec);
   }
+  // `robot_colliders:` primitives on the robot's links (before any contact link is looked up).
+  for (const RobotColliderSpec& c : scenario.robot_colliders) {
+    if (world.robotLink(c.frame) < -1) {
+      std::vector<std::string> frames;
+      for (const Frame& f : model.frames) frames.push_back(f.name);
+      c.node.failAt("frame", "unknown robot frame '" + c.frame + "'" + closestNameSuffix(c.frame, frames));
+    }
+    world.addRobotCollider(c);
+  }
   std::vector<std::string> object_names;
   for (int i = 0; i < world.numObjects(); ++i) object_names.push_back(world.object(i).name);
   auto frame_link = [&](const ConfigNode& node, const std::string& frame) {
@@ -262,7 +271,7 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
   // Balancing: per foot its frame, Bullet link, contact variable and columns.
   struct FootColumns {
     int frame = -1, link = -2, wrench = -1;
-    double half_x = 0.0, half_y = 0.0;
+    double half_x = 0.0, half_y = 0.0, center_x = 0.0, center_y = 0.0;
     int cop_x = -1, cop_y = -1, fz = -1, mx = -1, margin = -1;
     Vector3 initial = Vector3::Zero();
   };
@@ -276,6 +285,7 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
     for (const ContactVariable& cv : controller->layout().contacts())
       if (cv.frame == fc.frame && cv.dimension == 6) fc.wrench = cv.offset - controller->layout().wrenchOffset();
     fc.half_x = f.size_x / 2, fc.half_y = f.size_y / 2;
+    fc.center_x = f.center_x, fc.center_y = f.center_y;
     fc.cop_x = log.addColumn("cop_x_" + f.frame);
     fc.cop_y = log.addColumn("cop_y_" + f.frame);
     fc.fz = log.addColumn("fz_" + f.frame);
@@ -388,7 +398,8 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
         Vector3 cop = X.translation;
         const double fn = world.linkCenterOfPressure(f.link, cop);
         const Vector3 local = X.rotation.transpose() * (cop - X.translation);
-        const double margin = std::min(f.half_x - std::abs(local.x()), f.half_y - std::abs(local.y()));
+        const double margin =
+            std::min(f.half_x - std::abs(local.x() - f.center_x), f.half_y - std::abs(local.y() - f.center_y));
         row[f.cop_x] = fn > 0.0 ? local.x() : std::numeric_limits<double>::quiet_NaN();
         row[f.cop_y] = fn > 0.0 ? local.y() : std::numeric_limits<double>::quiet_NaN();
         row[f.margin] = fn > 0.0 ? margin : std::numeric_limits<double>::quiet_NaN();

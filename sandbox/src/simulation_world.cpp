@@ -3,6 +3,8 @@
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btCylinderShape.h>
+#include <BulletCollision/CollisionShapes/btSphereShape.h>
 #include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
 
 #include <stdexcept>
@@ -78,6 +80,25 @@ void SimulationWorld::syncKinematics() {
   world_->forwardKinematics();
   for (int b = 0; b < world_->getNumMultibodies(); ++b)
     world_->getMultiBody(b)->updateCollisionObjectWorldTransforms(scratch_rotations_, scratch_origins_);
+}
+
+void SimulationWorld::addRobotCollider(const RobotColliderSpec& spec) {
+  const int link = robotLink(spec.frame);
+  if (link < -1) throw ModelError("robot collider: unknown robot frame '" + spec.frame + "'");
+  std::unique_ptr<btCollisionShape> shape;
+  switch (spec.type) {
+    case RobotColliderSpec::Type::Box:
+      shape = std::make_unique<btBoxShape>(toBullet(spec.size / 2));
+      break;
+    case RobotColliderSpec::Type::Sphere:
+      shape = std::make_unique<btSphereShape>(spec.radius);
+      break;
+    case RobotColliderSpec::Type::Cylinder:
+      shape = std::make_unique<btCylinderShapeZ>(btVector3(spec.radius, spec.radius, spec.length / 2));
+      break;
+  }
+  addLinkPrimitive(robot_, colliders_, *world_, link, std::move(shape), spec.pose, options_.robot_friction);
+  syncKinematics();
 }
 
 int SimulationWorld::robotContactLink(const std::string& frame) const {

@@ -98,4 +98,75 @@ TEST(ScenarioParsing, BadTaskNamesAreFoundAgainstTheController) {
   EXPECT_NE(e.find("unknown robot frame 'lwr_eee'"), std::string::npos) << e;
 }
 
+// `robot_colliders:` (collision primitives for mesh-only models such as iCub).
+TEST(ScenarioParsing, RobotCollidersAreReadAndCheckedWithFileAndLine) {
+  const std::string path = writeScenario(
+      "colliders.yaml",
+      "robot_colliders:\n"
+      "  - {frame: lwr_ee, type: box, size: [0.16, 0.072, 0.02], pose: [0.0265, 0.005, 0.01]}\n"
+      "  - {frame: lwr_link_7, type: sphere, radius: 0.03, pose: [0, 0, 0.1, 0, 0, 0.7071068, 0.7071068]}\n"
+      "  - {frame: lwr_link_6, type: cylinder, radius: 0.02, length: 0.1}\n");
+  const auto s = hierarch::sandbox::loadScenario(path);
+  ASSERT_EQ(s.robot_colliders.size(), 3u);
+  using Type = hierarch::sandbox::RobotColliderSpec::Type;
+  const auto& box = s.robot_colliders[0];
+  EXPECT_EQ(box.frame, "lwr_ee");
+  EXPECT_EQ(box.type, Type::Box);
+  EXPECT_TRUE(box.size.isApprox(hierarch::Vector3(0.16, 0.072, 0.02)));
+  EXPECT_TRUE(box.pose.translation.isApprox(hierarch::Vector3(0.0265, 0.005, 0.01)));
+  EXPECT_TRUE(box.pose.rotation.isIdentity());
+  EXPECT_EQ(s.robot_colliders[1].type, Type::Sphere);
+  EXPECT_DOUBLE_EQ(s.robot_colliders[1].radius, 0.03);
+  EXPECT_NEAR(s.robot_colliders[1].pose.rotation(1, 0), 1.0, 1e-6);  // 90 deg about z: x -> y
+  EXPECT_EQ(s.robot_colliders[2].type, Type::Cylinder);
+  EXPECT_DOUBLE_EQ(s.robot_colliders[2].length, 0.1);
+  EXPECT_TRUE(s.robot_colliders[2].pose.translation.isZero());
+
+  std::string e = loadError("collider_type.yaml", "robot_colliders:\n  - {frame: lwr_ee, type: mesh}\n");
+  EXPECT_NE(e.find("collider_type.yaml:3: robot collider #1: key 'type': unknown collider type 'mesh'; known: box, "
+                   "sphere, cylinder"),
+            std::string::npos) << e;
+  e = loadError("collider_size.yaml",
+                "robot_colliders:\n  - {frame: lwr_ee, type: box, size: [0.1, 0.05, 0.02]}\n"
+                "  - {frame: lwr_ee, type: box, size: [0.1, 0, 0.02]}\n");
+  EXPECT_NE(e.find("collider_size.yaml:4: robot collider #2: key 'size': every extent must be > 0"),
+            std::string::npos) << e;
+  e = loadError("collider_pose.yaml", "robot_colliders:\n  - {frame: lwr_ee, type: sphere, radius: 0.1, pose: [0, 0]}\n");
+  EXPECT_NE(e.find("collider_pose.yaml:3: "), std::string::npos) << e;
+  EXPECT_NE(e.find("expected [x y z] or [x y z qx qy qz qw] (in the frame), got 2 numbers"), std::string::npos) << e;
+  e = loadError("collider_key.yaml", "robot_colliders:\n  - {frame: lwr_ee, type: sphere, radius: 0.1, sise: 1}\n");
+  EXPECT_NE(e.find("collider_key.yaml:3: "), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key 'sise'"), std::string::npos) << e;
+  e = loadError("collider_radius.yaml", "robot_colliders:\n  - {frame: lwr_ee, type: cylinder, radius: 0.1}\n");
+  EXPECT_NE(e.find("collider_radius.yaml:3: "), std::string::npos) << e;
+  EXPECT_NE(e.find("'length'"), std::string::npos) << e;
+  e = loadError("collider_list.yaml", "robot_colliders: {frame: lwr_ee}\n");
+  EXPECT_NE(e.find("collider_list.yaml:2: "), std::string::npos) << e;
+  EXPECT_NE(e.find("expected a list"), std::string::npos) << e;
+  // Frames are checked against the robot when the scenario runs.
+  e = runError("collider_frame.yaml", "duration: 1\nrobot_colliders:\n  - {frame: lwr_e, type: sphere, radius: 0.02}\n");
+  EXPECT_NE(e.find("collider_frame.yaml:4: robot collider #1: key 'frame': unknown robot frame 'lwr_e' (did you mean "
+                   "'lwr_ee'?)"),
+            std::string::npos) << e;
+}
+
+// The iCub scenarios load without the model (the URDF is read when they run):
+// two sole boxes and the feet rectangles on them, `center` off the frame.
+TEST(ScenarioParsing, IcubScenariosAndFootCenters) {
+  for (const char* f : {"h2a_com_sinusoid.yaml", "h3_min_torque_f0.yaml", "h3_min_torque_min_torque.yaml",
+                        "h3_min_torque_min_torque_bounded.yaml"}) {
+    const auto s = hierarch::sandbox::loadScenario(std::string(HIERARCH_SCENARIOS_DIR) + "/icub/" + f);
+    ASSERT_EQ(s.robot_colliders.size(), 2u) << f;
+    ASSERT_EQ(s.feet.size(), 2u) << f;
+    EXPECT_EQ(s.robot_colliders[0].frame, "l_sole") << f;
+    EXPECT_TRUE(s.robot_colliders[0].size.isApprox(hierarch::Vector3(0.16, 0.072, 0.02))) << f;
+    EXPECT_DOUBLE_EQ(s.feet[0].center_x, 0.0265) << f;
+    EXPECT_DOUBLE_EQ(s.feet[0].center_y, 0.005) << f;
+    EXPECT_DOUBLE_EQ(s.feet[1].center_y, -0.005) << f;
+  }
+  const std::string e = loadError("foot_center.yaml", "feet:\n  - {frame: lwr_ee, size: [0.1, 0.05], center: [0.1]}\n");
+  EXPECT_NE(e.find("foot_center.yaml:3: "), std::string::npos) << e;
+  EXPECT_NE(e.find("'center'"), std::string::npos) << e;
+}
+
 }  // namespace

@@ -28,4 +28,12 @@ struct BulletLinkColliders {
 BulletLinkColliders attachLinkColliders(BulletMultiBody& bullet, const std::string& urdf_path,
                                         btMultiBodyDynamicsWorld& world, double friction);
 
+/// Adds one more primitive to Bullet link `link` (-1 the base), centred at
+/// `link_M_shape` in the link's URDF frame: a child of the link's compound
+/// when it has a collider, else the link's first collider (the robot still
+/// does not collide with itself). `colliders` takes ownership of the shape.
+void addLinkPrimitive(BulletMultiBody& bullet, BulletLinkColliders& colliders, btMultiBodyDynamicsWorld& world,
+                      int link, std::unique_ptr<btCollisionShape> shape, const Transform& link_M_shape,
+                      double friction);
+
 }  // namespace hierarch::sandbox

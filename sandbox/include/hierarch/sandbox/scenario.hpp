@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "hierarch/config/config_node.hpp"
+#include "hierarch/sandbox/robot_collider.hpp"
 #include "hierarch/sandbox/scene_object.hpp"
 
 namespace hierarch::sandbox {
@@ -58,11 +59,12 @@ struct ScenarioState {
   ConfigNode node;
 };
 
-/// A foot of a balancing scenario: its sole frame (z out of the sole, the
-/// rectangle centred on the frame origin) and the rectangle's size [x, y].
+/// A foot of a balancing scenario: its sole frame (z out of the sole), the
+/// rectangle's size [x, y] and its centre in the frame (default the origin).
 struct FootSpec {
   std::string frame;
   double size_x = 0.0, size_y = 0.0;
+  double center_x = 0.0, center_y = 0.0;  ///< `center:` the rectangle's centre in the sole frame (default its origin)
   ConfigNode node;
 };
 
@@ -104,6 +106,8 @@ struct Scenario {
   std::vector<FootSpec> feet;           ///< `feet:` (balancing metrics when not empty)
   std::string com_task = "com";         ///< `com_task:` the CoM task of the balancing metrics
   std::string tracked_frame;            ///< `ee_frame:` for the path plot ("" = first cartesian task's frame)
+  /// `robot_colliders:` primitives attached to the robot's links (robot_collider.hpp).
+  std::vector<RobotColliderSpec> robot_colliders;
   ConfigNode root;
 };
 

@@ -20,6 +20,7 @@
 #include "hierarch/sandbox/bullet_link_colliders.hpp"
 #include "hierarch/sandbox/bullet_multibody_builder.hpp"
 #include "hierarch/sandbox/bullet_state_mapping.hpp"
+#include "hierarch/sandbox/robot_collider.hpp"
 #include "hierarch/sandbox/scene_object.hpp"
 #include "hierarch/sandbox/spring_table.hpp"
 
@@ -57,6 +58,13 @@ class SimulationWorld {
   void step();
   double time() const { return time_; }
   double period() const { return options_.period; }
+
+  /// A scenario's `robot_colliders:` entry: the primitive on the Bullet link
+  /// of spec.frame (a URDF link), at spec.pose in that link's frame, with the
+  /// robot's friction; added to the link's URDF colliders, if any (the link
+  /// then carries the frame's contacts, robotContactLink). Throws ModelError
+  /// for an unknown frame. Call before stepping (it allocates).
+  void addRobotCollider(const RobotColliderSpec& spec);
 
   /// Bullet link of a robot frame (a URDF link name); -1 the base; -2 unknown.
   int robotLink(const std::string& frame) const { return mapping_.linkOfUrdfLink(frame); }
