@@ -109,7 +109,8 @@ add_dependencies(ghc_no_allocation_test hierarch_plugin_tasks hierarch_plugin_co
 target_compile_definitions(ghc_no_allocation_test PRIVATE HIERARCH_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/sandbox/configs")
 
 # Bullet sandbox (issue 5): scenario parsing, the spring table, a short K1 run.
-foreach(sandbox_test scenario_parsing_test spring_table_test k1_run_test kuka_scenarios_test balance_scenarios_test)
+foreach(sandbox_test scenario_parsing_test spring_table_test k1_run_test kuka_scenarios_test balance_scenarios_test
+                    icub_balance_test robot_colliders_test)
   hierarch_test(${sandbox_test} sandbox/${sandbox_test}.cpp)
   target_compile_definitions(${sandbox_test} PRIVATE HIERARCH_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/sandbox/scenarios")
   add_dependencies(${sandbox_test} hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_ghc
@@ -118,6 +119,10 @@ endforeach()
 # CoM rms error bounds (m), measured in docs/results.md (H2 / H3).
 target_compile_definitions(balance_scenarios_test PRIVATE COM_RMS_BOUND=1e-3   # measured 1.3e-4 m (H2a)
                                                           H3_COM_RMS_BOUND=1.5e-3)  # H3: 6.5e-4 m over the test's 5.5 s
+# iCub (../shared/models/icub_genova04, skipped when absent): shortened runs and bounds, docs/results.md (iCub).
+target_compile_definitions(icub_balance_test PRIVATE ICUB_H2A_SECONDS=4.0 ICUB_H3_SECONDS=2.5
+                                                     ICUB_COM_RMS_BOUND=1e-3 ICUB_H3_COM_RMS_BOUND=2e-3
+                                                     ICUB_SLIP_BOUND=4e-3 ICUB_TORQUE_RATIO=0.85)
 
 # Estimation from F/T sensors (sensor joints, sub-trees, contact wrenches) and CoP / FRI.
 hierarch_test(sensor_joints_test estimation/sensor_joints_test.cpp)
