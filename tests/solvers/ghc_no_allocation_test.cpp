@@ -53,6 +53,26 @@ TEST(GhcNoAllocation, HumanoidStandingOnTwoFeet) {
   }
 }
 
+// The H1 controller (docs/results.md): force tasks fed a measurement every
+// period, wrench tasks on the soles' moments, a posture with per-joint gains.
+TEST(GhcNoAllocation, TablePushControllerWithForceMeasurements) {
+  auto c = Controller::fromFile(std::string(HIERARCH_CONFIGS_DIR) + "/../scenarios/h1_controller.yaml");
+  RobotState state = c->initialState();
+  VectorX force = VectorX::Constant(1, 12.0);
+  const int rh = c->taskIndex("rh_force");
+  ASSERT_GE(rh, 0);
+  c->update(state, 0.0);
+  test::startCountingAllocations();
+  for (int k = 0; k < 10; ++k) {
+    force[0] += 1.0;
+    EXPECT_TRUE(c->task(rh).setMeasurement(force));
+    state.v[7] += 0.001;
+    const Command& cmd = c->update(state, 0.001 * (k + 1));
+    EXPECT_EQ(cmd.status, SolveStatus::Optimal);
+  }
+  EXPECT_EQ(test::stopCountingAllocations(), 0);
+}
+
 }  // namespace
 }  // namespace hierarch
 
