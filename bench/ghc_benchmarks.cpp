@@ -5,7 +5,8 @@
 // Names: GHC/kuka_lwr4/N (fixed base, N = 0..4), GHC/humanoid32_fixed/N and
 // GHC/humanoid32/N (floating base on two planar foot contacts), N = 0..6; the
 // number of tasks is N + 1. The time is one Controller::update (kinematics,
-// task and constraint rows, projectors, QP). Run:
+// task and constraint rows, projectors, QP). Also GhcQuasiStatic/h1_table_push:
+// scenario H1's controller. Run:
 //   build/bin/hierarch-ghc-bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -92,6 +93,31 @@ void BM_Ghc(benchmark::State& state, const Setup* setup) {
   state.counters["tasks"] = n + 1;
   state.counters["failures"] = static_cast<double>(failures);
 }
+
+// Scenario H1's controller (docs/results.md): the quasi-static GHC on the
+// humanoid standing on two feet with 11 tasks (CoM, hands' positions, forces
+// and orientations, head, posture, two sole-moment wrench tasks), the force
+// tasks inserted and raised above the position tasks as in contact.
+void BM_GhcQuasiStaticTablePush(benchmark::State& state) {
+  auto c = Controller::fromFile(std::string(HIERARCH_MODELS_DIR) + "/../scenarios/h1_controller.yaml");
+  RobotState s = c->initialState();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-0.02, 0.02);
+  for (int k = 7; k < c->model().nq; ++k) s.q[k] += u(rng);
+  const int force = c->taskIndex("rh_force"), position = c->taskIndex("rh_pos");
+  c->solver().setPriority(force, position, 0.0);
+  c->task(force).setMeasurement(VectorX::Constant(1, 25.0));
+  c->update(s, 0.0);
+  std::size_t failures = 0;
+  for (auto _ : state) {
+    const Command& cmd = c->update(s, 0.0);
+    if (cmd.status != SolveStatus::Optimal) ++failures;
+    benchmark::DoNotOptimize(cmd.tau.data());
+  }
+  state.counters["tasks"] = c->numTasks();
+  state.counters["failures"] = static_cast<double>(failures);
+}
+BENCHMARK(BM_GhcQuasiStaticTablePush)->Name("GhcQuasiStatic/h1_table_push")->Unit(benchmark::kMillisecond);
 
 int registerAll() {
   for (const Setup& s : kSetups) {
