@@ -109,7 +109,8 @@ add_dependencies(ghc_no_allocation_test hierarch_plugin_tasks hierarch_plugin_co
 target_compile_definitions(ghc_no_allocation_test PRIVATE HIERARCH_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/sandbox/configs")
 
 # Bullet sandbox (issue 5): scenario parsing, the spring table, a short K1 run.
-foreach(sandbox_test scenario_parsing_test spring_table_test k1_run_test kuka_scenarios_test balance_scenarios_test)
+foreach(sandbox_test scenario_parsing_test spring_table_test k1_run_test kuka_scenarios_test balance_scenarios_test
+                    balance_h2b_test)
   hierarch_test(${sandbox_test} sandbox/${sandbox_test}.cpp)
   target_compile_definitions(${sandbox_test} PRIVATE HIERARCH_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/sandbox/scenarios")
   add_dependencies(${sandbox_test} hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_ghc
@@ -118,6 +119,11 @@ endforeach()
 # CoM rms error bounds (m), measured in docs/results.md (H2 / H3).
 target_compile_definitions(balance_scenarios_test PRIVATE COM_RMS_BOUND=1e-3   # measured 1.3e-4 m (H2a)
                                                           H3_COM_RMS_BOUND=1.5e-3)  # H3: 6.5e-4 m over the test's 5.5 s
+# H2(b) bounds, measured in docs/results.md (H2(b)) over the test's duration.
+# Measured over the 3 s: arm force rms 1.76 / 1.72 N (r / l; median force 15.25 N, spikes to 30 N),
+# CoM rms 1.4e-4 m, estimation rms 0.67 / 0.57 N (feet), 0.32 / 0.42 N (forearms).
+target_compile_definitions(balance_h2b_test PRIVATE H2B_DURATION=3.0 H2B_COM_RMS_BOUND=5e-4
+  H2B_ARM_FORCE_BOUND=2.5 H2B_FOOT_ESTIMATION_BOUND=1.0 H2B_ARM_ESTIMATION_BOUND=0.75)
 
 # Estimation from F/T sensors (sensor joints, sub-trees, contact wrenches) and CoP / FRI.
 hierarch_test(sensor_joints_test estimation/sensor_joints_test.cpp)

@@ -112,6 +112,31 @@ PlotResult drawPlots(const PlotRequest& r) {
          << axis[k] << "'";
     gp << "\n";
   }
+  // 6b'. Several estimated contacts: |f| estimated vs Bullet, one panel each.
+  if (!r.estimated_forces.empty()) {
+    output("wrench_estimation.png");
+    const int n = static_cast<int>(r.estimated_forces.size());
+    gp << "set multiplot layout " << n << ",1 title 'contact forces |f|: estimated from the F/T sensors vs Bullet'\n"
+       << "set ylabel 'N'\n";
+    for (int i = 0; i < n; ++i) {
+      const int e = r.estimated_forces[i] + 1, b = r.bullet_forces[i] + 1;
+      std::string name = log.columnName(r.estimated_forces[i]);
+      name = name.substr(16, name.size() - 18);  // estimated_force_<frame>_x
+      gp << "set title " << quoted(name) << "\nplot " << data << " using 1:(sqrt($" << e << "**2+$" << e + 1 << "**2+$"
+         << e + 2 << "**2)) with lines lw 2 title 'estimated', " << data << " using 1:(sqrt($" << b << "**2+$" << b + 1
+         << "**2+$" << b + 2 << "**2)) with lines dt 2 title 'Bullet'\n";
+    }
+    gp << "unset multiplot\nunset title\n";
+  }
+  // 6b''. Arm force regulation.
+  if (!r.arm_forces.empty()) {
+    output("arm_forces.png");
+    gp << "set title 'arm contact forces (Bullet, normal) and set values'\nset ylabel 'N'\nplot ";
+    for (std::size_t i = 0; i < r.arm_forces.size(); ++i)
+      gp << (i ? ", " : "") << series(data, log, {r.arm_forces[i]}) << ", " << r.arm_force_values[i]
+         << " with lines dt 2 notitle";
+    gp << "\n";
+  }
   // 6c. Force tasks: alphas of their pairs, measured force against its reference.
   if (!r.task_forces.empty()) {
     output("force_tasks.png");

@@ -104,6 +104,17 @@ std::string metricsJson(const RunMetrics& m) {
   w.key("integrated_jerk_total").value(m.integrated_jerk_total);
   w.key("contact_force_rms_error").value(m.contact_force_rms_error);
   if (m.has_wrench_estimation) w.key("wrench_estimation_rms_error").value(m.wrench_estimation_rms_error);
+  if (!m.wrench_estimation_per_contact.empty()) {
+    w.key("wrench_estimation_rms_error_per_contact").beginObject();
+    for (const auto& [frame, e] : m.wrench_estimation_per_contact) w.key(frame).value(e);
+    w.endObject();
+  }
+  if (m.has_arm_forces) {
+    w.key("arm_force_rms_error").value(m.arm_force_rms_error);
+    w.key("arm_force_rms_error_per_contact").beginObject();
+    for (const auto& [frame, e] : m.arm_force_per_contact) w.key(frame).value(e);
+    w.endObject();
+  }
   if (m.has_force_tasks) {
     w.key("force_rms_error").value(m.force_rms_error);
     w.key("force_peak_error_after_transition").value(m.force_peak_error_after_transition);

@@ -283,17 +283,50 @@ Scenario parseScenario(const ConfigNode& root) {
   }
   if (root.has("wrench_estimation")) {
     const ConfigNode w = root.child("wrench_estimation", "wrench_estimation");
-    if (!w.isMap()) w.fail("expected a map {sensor, contact_frame, type, object, settle}");
+    if (!w.isMap())
+      w.fail("expected a map {sensor, contact_frame, type, object, settle} or {contacts: [{frame, type, object}], settle}");
     s.wrench_estimation_node = w;
     s.has_wrench_estimation = true;
-    s.estimation_sensor = w.get<std::string>("sensor");
-    s.estimation_frame = w.get<std::string>("contact_frame");
-    s.estimation_type = w.get<std::string>("type", "force");
-    if (s.estimation_type != "force" && s.estimation_type != "wrench")
-      w.failAt("type", "unknown contact type '" + s.estimation_type + "'; known: force, wrench");
-    s.estimation_object = w.get<std::string>("object");
     s.estimation_settle = positive(w, "settle", 0.0, true);
+    if (w.has("contacts")) {
+      if (w.has("sensor") || w.has("contact_frame") || w.has("type") || w.has("object"))
+        w.fail("give either 'contacts' (several contacts, every ft_sensors reading) or sensor/contact_frame/type/object, not both");
+      for (const ConfigNode& c : w.sequence("contacts", "wrench_estimation: contact")) {
+        if (!c.isMap()) c.fail("a contact must be a map {frame, type, object}");
+        EstimationContactSpec spec;
+        spec.node = c;
+        spec.frame = c.get<std::string>("frame");
+        spec.type = c.get<std::string>("type", "force");
+        if (spec.type != "force" && spec.type != "wrench")
+          c.failAt("type", "unknown contact type '" + spec.type + "'; known: force, wrench");
+        spec.object = c.get<std::string>("object");
+        for (const EstimationContactSpec& other : s.estimation_contacts)
+          if (other.frame == spec.frame) c.failAt("frame", "contact frame '" + spec.frame + "' listed twice");
+        c.checkNoUnknownKeys();
+        s.estimation_contacts.push_back(spec);
+      }
+      if (s.estimation_contacts.empty()) w.failAt("contacts", "expected a non-empty list of contacts");
+      if (s.ft_sensors.empty()) w.fail("the 'contacts' form estimates from the 'ft_sensors' readings; list them");
+    } else {
+      s.estimation_sensor = w.get<std::string>("sensor");
+      s.estimation_frame = w.get<std::string>("contact_frame");
+      s.estimation_type = w.get<std::string>("type", "force");
+      if (s.estimation_type != "force" && s.estimation_type != "wrench")
+        w.failAt("type", "unknown contact type '" + s.estimation_type + "'; known: force, wrench");
+      s.estimation_object = w.get<std::string>("object");
+    }
     w.checkNoUnknownKeys();
+  }
+  for (const ConfigNode& a : root.sequence("arm_force_regulation", "arm force")) {
+    if (!a.isMap()) a.fail("an arm force entry must be a map {frame, object, value, settle}");
+    ArmForceSpec spec;
+    spec.node = a;
+    spec.frame = a.get<std::string>("frame");
+    spec.object = a.get<std::string>("object");
+    spec.value = positive(a, "value", 0.0, false);
+    spec.settle = positive(a, "settle", 0.5, true);
+    a.checkNoUnknownKeys();
+    s.arm_forces.push_back(spec);
   }
   for (const ConfigNode& f : root.sequence("force_tasks", "force task")) {
     if (!f.isMap()) f.fail("a force task entry must be a map {task, frame, object, settle}");

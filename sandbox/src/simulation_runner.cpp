@@ -151,7 +151,7 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
 
   // F/T sensors (Bullet joint feedback) and the contact-wrench estimation on their readings.
   std::vector<std::string> ft_joints = scenario.ft_sensors;
-  if (scenario.has_wrench_estimation &&
+  if (scenario.has_wrench_estimation && scenario.estimation_contacts.empty() &&
       std::find(ft_joints.begin(), ft_joints.end(), scenario.estimation_sensor) == ft_joints.end())
     ft_joints.push_back(scenario.estimation_sensor);
   for (const std::string& j : ft_joints) {
@@ -165,7 +165,37 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
   std::unique_ptr<ContactWrenchEstimator> estimator;
   std::unique_ptr<Data> estimation_data;
   int estimation_frame = -1, estimation_object = -1;
-  if (scenario.has_wrench_estimation) {
+  // The list form: every listed contact, estimated together from all sensors.
+  struct EstimatedContact {
+    int frame = -1, link = -2, object = -1;
+    int est_col = -1, bullet_col = -1;  ///< first of 3 columns each
+    double first_contact = std::numeric_limits<double>::infinity(), sq = 0.0;
+    int n = 0;
+  };
+  std::vector<EstimatedContact> estimated;
+  const bool estimation_list = !scenario.estimation_contacts.empty();
+  if (estimation_list) {
+    std::vector<ContactSpec> specs;
+    for (const EstimationContactSpec& c : scenario.estimation_contacts) {
+      EstimatedContact e;
+      e.link = contact_link(c.node, c.frame);
+      e.object = object_index(c.node, c.object);
+      estimated.push_back(e);
+      specs.push_back({c.frame, c.type == "wrench" ? ContactType::Wrench : ContactType::Force});
+    }
+    try {
+      UrdfModelOptions split;
+      split.base = model.base == BaseType::Fixed ? UrdfModelOptions::Base::Fixed : UrdfModelOptions::Base::Floating;
+      split.sensor_joints = ft_joints;
+      estimation_model = std::make_unique<Model>(buildModelFromUrdfFile(model.source, split));
+      estimator = std::make_unique<ContactWrenchEstimator>(*estimation_model, ft_joints, specs);
+    } catch (const std::exception& e) {
+      scenario.wrench_estimation_node.fail(e.what());
+    }
+    estimation_data = std::make_unique<Data>(*estimation_model);
+    for (std::size_t i = 0; i < estimated.size(); ++i)
+      estimated[i].frame = estimation_model->frameIndex(scenario.estimation_contacts[i].frame);
+  } else if (scenario.has_wrench_estimation) {
     const ConfigNode& node = scenario.wrench_estimation_node;
     estimation_object = object_index(node, scenario.estimation_object);
     try {
@@ -232,7 +262,30 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
   std::vector<int> ft_cols;
   for (const std::string& j : scenario.ft_sensors)
     for (const char* c : {"fx", "fy", "fz", "mx", "my", "mz"}) ft_cols.push_back(log.addColumn("ft_" + j + "_" + c));
-  if (estimator) {
+  for (std::size_t i = 0; i < estimated.size(); ++i) {
+    const std::string& f = scenario.estimation_contacts[i].frame;
+    estimated[i].est_col = log.addColumn("estimated_force_" + f + "_x");
+    log.addColumn("estimated_force_" + f + "_y");
+    log.addColumn("estimated_force_" + f + "_z");
+    estimated[i].bullet_col = log.addColumn("bullet_force_" + f + "_x");
+    log.addColumn("bullet_force_" + f + "_y");
+    log.addColumn("bullet_force_" + f + "_z");
+  }
+  // Arm force regulation: Bullet's normal force of each arm against its set value.
+  struct ArmForce {
+    int link = -2, object = -1, col = -1;
+    double first_contact = std::numeric_limits<double>::infinity(), sq = 0.0;
+    int n = 0;
+  };
+  std::vector<ArmForce> arm_forces;
+  for (const ArmForceSpec& a : scenario.arm_forces) {
+    ArmForce af;
+    af.link = contact_link(a.node, a.frame);
+    af.object = object_index(a.node, a.object);
+    af.col = log.addColumn("arm_force_" + a.frame);
+    arm_forces.push_back(af);
+  }
+  if (estimator && !estimation_list) {
     mc.estimated_force = log.addColumn("estimated_force_x");
     log.addColumn("estimated_force_y");
     log.addColumn("estimated_force_z");
@@ -350,7 +403,33 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
     force_tasks.record(t, row);
     for (int k = 0; k < world.numFtSensors(); ++k) ft_readings.col(k) = world.ftReading(k);
     for (std::size_t c = 0; c < ft_cols.size(); ++c) row[ft_cols[c]] = ft_readings(c % 6, static_cast<int>(c / 6));
-    if (estimator) {
+    for (std::size_t i = 0; i < arm_forces.size(); ++i) {
+      ArmForce& a = arm_forces[i];
+      const double fn = world.normalContactForce(a.link, a.object);
+      row[a.col] = fn;
+      if (fn > 0.0 && std::isinf(a.first_contact)) a.first_contact = t;
+      if (t >= a.first_contact + scenario.arm_forces[i].settle - 1e-9) {
+        const double e = fn - scenario.arm_forces[i].value;
+        a.sq += e * e;
+        ++a.n;
+      }
+    }
+    if (estimator && estimation_list) {
+      world.readRobotState(measured);
+      estimator->estimate(measured.q, measured.v, zero_qdd, ft_readings);
+      forwardKinematics(*estimation_model, *estimation_data, measured.q);
+      for (std::size_t i = 0; i < estimated.size(); ++i) {
+        EstimatedContact& c = estimated[i];
+        const Vector3 f = estimation_data->oMf[c.frame].rotation * estimator->contactWrench(static_cast<int>(i)).head<3>();
+        const Vector3 b = world.contactForce(c.link, c.object);
+        for (int a = 0; a < 3; ++a) row[c.est_col + a] = f[a], row[c.bullet_col + a] = b[a];
+        if (!(b.norm() > 0.0)) continue;  // not in contact
+        if (std::isinf(c.first_contact)) c.first_contact = t;
+        if (t < c.first_contact + scenario.estimation_settle - 1e-9) continue;
+        c.sq += (f - b).squaredNorm();
+        ++c.n;
+      }
+    } else if (estimator) {
       // The state the readings belong to (after the step); static: q'' = 0.
       world.readRobotState(measured);
       estimator->estimate(measured.q, measured.v, zero_qdd, ft_readings);
@@ -414,6 +493,30 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
   m.max_step_time_us = step_max;
   computeRunMetrics(log, mc, director.phases(), dt, m);
   force_tasks.finish(m);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (estimation_list) {
+    m.has_wrench_estimation = true;
+    double sq = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < estimated.size(); ++i) {
+      const EstimatedContact& c = estimated[i];
+      m.wrench_estimation_per_contact.emplace_back(scenario.estimation_contacts[i].frame,
+                                                   c.n > 0 ? std::sqrt(c.sq / c.n) : nan);
+      sq += c.sq, n += c.n;
+    }
+    m.wrench_estimation_rms_error = n > 0 ? std::sqrt(sq / n) : nan;
+  }
+  if (!arm_forces.empty()) {
+    m.has_arm_forces = true;
+    double sq = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < arm_forces.size(); ++i) {
+      const ArmForce& a = arm_forces[i];
+      m.arm_force_per_contact.emplace_back(scenario.arm_forces[i].frame, a.n > 0 ? std::sqrt(a.sq / a.n) : nan);
+      sq += a.sq, n += a.n;
+    }
+    m.arm_force_rms_error = n > 0 ? std::sqrt(sq / n) : nan;
+  }
   if (!feet.empty()) {
     m.has_feet = true;
     m.com_rms_error = steps > 0 ? std::sqrt(com_sq / steps) : 0.0;
@@ -471,6 +574,14 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
     plot.force_reference = mc.force_reference;
     plot.jerk_integral = mc.jerk_integral;
     plot.com_y = com_y_col, plot.com_ref_y = com_ref_y_col, plot.tau_norm = tau_norm_col;
+    for (std::size_t i = 0; i < arm_forces.size(); ++i) {
+      plot.arm_forces.push_back(arm_forces[i].col);
+      plot.arm_force_values.push_back(scenario.arm_forces[i].value);
+    }
+    for (const EstimatedContact& c : estimated) {
+      plot.estimated_forces.push_back(c.est_col);
+      plot.bullet_forces.push_back(c.bullet_col);
+    }
     for (const FootColumns& f : feet) plot.cop_y.push_back(f.cop_y), plot.moment_x.push_back(f.mx);
     const PlotResult plots = drawPlots(plot);
     result.plots = plots.files;

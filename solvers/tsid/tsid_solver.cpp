@@ -23,8 +23,9 @@
 //                     rank_tolerance: relative truncation (default 1e-9),
 //                     force_distribution: none | momentum | min-torque (below).
 //
-// Force distribution (planar contacts only). The contact wrenches are fixed
-// before the motion tasks, from a centroidal-momentum-rate reference
+// Force distribution (planar and, with `momentum`, point contacts). The
+// contact wrenches are fixed before the motion tasks, from a
+// centroidal-momentum-rate reference
 //   Hdot* = [m xdd_c* ; -K_w L],   xdd_c* from the CoM task (`com_task`),
 // by f = f_p + Z z, where f are the wrenches at each contact's `centre`
 // (local axes), A f + [m g; 0] = Hdot* (A: the 6 x 6n map to the total wrench
@@ -33,6 +34,10 @@
 // null(A); `momentum`: z = 0; `min-torque`: z = argmin |tau(f)|^2 by a QP,
 // with optional friction pyramids, CoP rectangles and |M_x| bounds. The CoM
 // task itself leaves the recursion (the momentum rate is fixed by f).
+// A contact whose constraint is disabled gets no wrench (its columns of A are
+// dropped). With `momentum`, every wrench task on an enabled contact is a
+// set-point: its rows E f = e (Nori et al. eq. 16 with w_arm = w_d) join
+// A f = Hdot* - [m g; 0], f = W^-1 [A; E]^T ([A; E] W^-1 [A; E]^T)^-1 [..; e].
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -117,7 +122,27 @@ class TsidSolver final : public HierarchySolver {
     order_.assign(max_rows, 0);
     scratch_ = VectorX::Zero(std::max(max_rows, ny_) + 1);
     configured_ = !stages_.empty() || mode_ != Distribution::None;
-    if (mode_ != Distribution::None) configureDistribution();
+    if (mode_ != Distribution::None) {
+      // Which constraint declares each contact (its enabled() is read every solve).
+      const auto& contacts = layout_.contacts();
+      contact_constraint_.assign(contacts.size(), -1);
+      for (std::size_t i = 0; i < constraints.size(); ++i)
+        for (const ContactDeclaration& d : constraints[i]->declaredContacts())
+          for (std::size_t c = 0; c < contacts.size(); ++c)
+            if (contacts[c].name == d.name) contact_constraint_[c] = static_cast<int>(i);
+      // Wrench tasks: set-points of the distribution (momentum), refused with min-torque.
+      setpoint_tasks_.clear();
+      ne_ = 0;
+      for (std::size_t t = 0; t < tasks.size(); ++t)
+        if (tasks[t]->isWrenchTask()) {
+          if (mode_ == Distribution::MinTorque)
+            throw ConfigError("solver 'tsid': wrench task '" + tasks[t]->name() +
+                              "' as a force set-point needs force_distribution: momentum (not min-torque)");
+          setpoint_tasks_.push_back(static_cast<int>(t));
+          ne_ += tasks[t]->dimension();
+        }
+      configureDistribution();
+    }
   }
 
   void solve(const ControlContext& ctx, const std::vector<Task*>& tasks, const std::vector<Constraint*>& constraints,
@@ -161,7 +186,12 @@ class TsidSolver final : public HierarchySolver {
       }
     }
     if (mode_ != Distribution::None) {
-      distribute(ctx, *tasks[com_task_]);
+      if (!distribute(ctx, tasks, constraints)) {
+        out.status = SolveStatus::Infeasible;
+        out.message = "force distribution: the momentum rate and the wrench set-points are inconsistent";
+        out.x.setZero();
+        return;
+      }
       // Rows [0 I] y = C f: the wrenches at the contact frames' origins.
       Ay_.topRows(nw_).setZero();
       Ay_.block(0, nv_, nw_, nw_).setIdentity();
@@ -270,9 +300,17 @@ class TsidSolver final : public HierarchySolver {
       }
     }
     if (mode_ == Distribution::None) return;
-    for (const ContactVariable& cv : layout_.contacts())
-      if (cv.dimension != 6)
-        throw ConfigError("solver 'tsid': force_distribution needs planar contacts; '" + cv.name + "' is a point contact");
+    for (int i = 0; i < nc; ++i) {
+      const ContactVariable& cv = layout_.contacts()[i];
+      if (cv.dimension == 6) continue;
+      if (mode_ == Distribution::MinTorque)
+        throw ConfigError("solver 'tsid': force_distribution min-torque needs planar contacts; '" + cv.name +
+                          "' is a point contact (use momentum)");
+      if (!centre_[i].isZero() || cop_lo_[i].x() > -1e30 || cop_lo_[i].y() > -1e30 || cop_hi_[i].x() < 1e30 ||
+          cop_hi_[i].y() < 1e30)
+        c.child("contacts").child(cv.name).fail("centre, cop_x and cop_y apply to planar contacts only; '" + cv.name +
+                                                 "' is a point contact");
+    }
     if (nc == 0) throw ConfigError("solver 'tsid': force_distribution needs at least one contact");
     mass_ = setup.model.totalMass();
     gravity_ = setup.model.gravity;
@@ -283,16 +321,30 @@ class TsidSolver final : public HierarchySolver {
   }
 
   void configureDistribution() {
-    const int nc = static_cast<int>(layout_.contacts().size());
-    nf_ = 6 * nc;
+    const auto& contacts = layout_.contacts();
+    const int nc = static_cast<int>(contacts.size());
+    nf_ = nw_;
+    fo_.assign(nc, 0);
+    for (int i = 0; i < nc; ++i) fo_[i] = contacts[i].offset - layout_.wrenchOffset();
     Amap_ = MatrixX::Zero(6, nf_);
     Awork_ = MatrixX::Zero(6, nf_);
     Zf_ = MatrixX::Identity(nf_, nf_);
     C_ = MatrixX::Identity(nf_, nf_);
     winv_ = VectorX::Ones(nf_);
-    for (int i = 0; i < nc; ++i) winv_.segment<3>(6 * i + 3).setConstant(1.0 / moment_weight_);
+    for (int i = 0; i < nc; ++i)
+      if (contacts[i].dimension == 6) winv_.segment<3>(fo_[i] + 3).setConstant(1.0 / moment_weight_);
+    winv_eff_ = winv_;
+    enabled_.assign(nc, 1);
     f_ = VectorX::Zero(nf_);
     hdot_ = Vector6::Zero();
+    const int ng = 6 + ne_;
+    Aaug_ = MatrixX::Zero(ng, nf_);
+    AW_ = MatrixX::Zero(ng, nf_);
+    rhs_ = VectorX::Zero(ng);
+    lambda_ = VectorX::Zero(ng);
+    gram_ = MatrixX::Zero(ng, ng);
+    gram_ldlt_ = Eigen::LDLT<MatrixX>(ng);
+    residual_ = VectorX::Zero(ng);
     order_f_.assign(std::max(6, nf_), 0);
     scratch_f_ = VectorX::Zero(nf_ + 7);
     if (mode_ != Distribution::MinTorque) return;
@@ -311,8 +363,9 @@ class TsidSolver final : public HierarchySolver {
     qp_->reserve(nz_, 0, n_in_);
     qp_result_.x = VectorX::Zero(nz_);
     // The constant rows of the inequalities, over f = [f; m] at the centres.
+    rows_per_contact_ = 1 + (mu_ > 0.0 ? 4 : 0) + (use_cop_ ? 4 : 0) + (max_mx_ > 0.0 ? 1 : 0);
     for (int i = 0, r = 0; i < nc; ++i) {
-      const int o = 6 * i;
+      const int o = fo_[i];
       D_(r, o + 2) = 1.0, dl_[r] = min_normal_, du_[r] = kInf, ++r;  // f_z >= min
       if (mu_ > 0.0)
         for (int a = 0; a < 2; ++a) {  // |f_a| <= mu f_z
@@ -331,10 +384,11 @@ class TsidSolver final : public HierarchySolver {
     }
   }
 
-  // f_ (wrenches at the centres, local axes) from the momentum-rate reference;
-  // Zf_.rightCols(nf_ - 6): an orthonormal basis of null(A); C_: centre -> origin.
-  void distribute(const ControlContext& ctx, const Task& com_task) {
-    const auto& task = static_cast<const MotionTask&>(com_task);
+  // f_ (wrenches at the centres, local axes) from the momentum-rate reference
+  // and the wrench set-points; Zf_.rightCols(nf_ - 6): an orthonormal basis of
+  // null(A) (min-torque); C_: centre -> origin (zero rows for a disabled contact).
+  bool distribute(const ControlContext& ctx, const std::vector<Task*>& tasks, const std::vector<Constraint*>& constraints) {
+    const auto& task = static_cast<const MotionTask&>(*tasks[com_task_]);
     Vector3 xdd = Vector3::Zero();
     const std::vector<int>& axes = task.selectedAxes();
     for (std::size_t k = 0; k < axes.size(); ++k) xdd[axes[k]] = task.vector()[k] + task.drift()[axes[k]];
@@ -344,34 +398,72 @@ class TsidSolver final : public HierarchySolver {
     hdot_.tail<3>() = -angular_gain_ * h.tail<3>();
     const auto& contacts = layout_.contacts();
     for (std::size_t i = 0; i < contacts.size(); ++i) {
+      const int cc = contact_constraint_[i];
+      enabled_[i] = cc < 0 || constraints[cc]->enabled();
+      const int d = contacts[i].dimension, c = fo_[i];
+      if (enabled_[i]) winv_eff_.segment(c, d) = winv_.segment(c, d);
+      if (!enabled_[i]) {
+        winv_eff_.segment(c, d).setZero();
+        Amap_.middleCols(c, d).setZero();
+        C_.block(c, c, d, d).setZero();
+        continue;
+      }
       const Transform& X = ctx.data.oMf[contacts[i].frame];
       const Matrix3& R = X.rotation;
       const Vector3 o(centre_[i].x(), centre_[i].y(), 0.0);
       const Vector3 p = X.translation + R * o - com;
       Matrix3 px;
       px << 0, -p.z(), p.y(), p.z(), 0, -p.x(), -p.y(), p.x(), 0;
-      const int c = 6 * static_cast<int>(i);
       Amap_.block<3, 3>(0, c) = R;
-      Amap_.block<3, 3>(0, c + 3).setZero();
       Amap_.block<3, 3>(3, c) = px * R;
-      Amap_.block<3, 3>(3, c + 3) = R;
-      Matrix3 ox;
-      ox << 0, -o.z(), o.y(), o.z(), 0, -o.x(), -o.y(), o.x(), 0;
-      C_.block<3, 3>(c + 3, c) = ox;  // m_origin = m_centre + o x f
+      C_.block(c, c, d, d).setIdentity();
+      if (d == 6) {
+        Amap_.block<3, 3>(0, c + 3).setZero();
+        Amap_.block<3, 3>(3, c + 3) = R;
+        Matrix3 ox;
+        ox << 0, -o.z(), o.y(), o.z(), 0, -o.x(), -o.y(), o.x(), 0;
+        C_.block<3, 3>(c + 3, c) = ox;  // m_origin = m_centre + o x f
+      }
     }
-    // f_p = W^-1 A^T (A W^-1 A^T)^-1 Hdot*.
-    Awork_ = Amap_ * winv_.asDiagonal();
-    Matrix6 S;
-    S.noalias() = Awork_.lazyProduct(Amap_.transpose());
-    const Eigen::LDLT<Matrix6> ldlt(S);
-    const Vector6 lambda = ldlt.solve(hdot_);
-    f_.noalias() = Amap_.transpose() * lambda;
-    f_.array() *= winv_.array();
+    // [A; E] f = [Hdot* - m g; e]: the set-point rows over f are the wrench
+    // tasks' rows over the origin wrenches times C; a row that touches a
+    // disabled contact is dropped (its slot: a zero row, 1 on the Gram diagonal).
+    Aaug_.topRows(6) = Amap_;
+    rhs_.head<6>() = hdot_;
+    int r = 6;
+    for (const int t : setpoint_tasks_) {
+      const Task& w = *tasks[t];
+      for (int k = 0; k < w.dimension(); ++k, ++r) {
+        const auto row = w.matrix().row(k).segment(layout_.wrenchOffset(), nw_);
+        bool live = w.weight() > 0.0;
+        for (std::size_t i = 0; live && i < contacts.size(); ++i)
+          if (!enabled_[i] && row.segment(fo_[i], contacts[i].dimension).cwiseAbs().maxCoeff() != 0.0) live = false;
+        if (live) {
+          Aaug_.row(r).noalias() = row * C_;
+          rhs_[r] = w.vector()[k];
+        } else {
+          Aaug_.row(r).setZero();
+          rhs_[r] = 0.0;
+        }
+      }
+    }
+    // f = W^-1 [A; E]^T ([A; E] W^-1 [A; E]^T)^-1 [Hdot* - m g; e].
+    AW_ = Aaug_ * winv_eff_.asDiagonal();
+    gram_.noalias() = AW_ * Aaug_.transpose();
+    for (int k = 6; k < 6 + ne_; ++k)
+      if (Aaug_.row(k).cwiseAbs().maxCoeff() == 0.0) gram_(k, k) = 1.0;
+    gram_ldlt_.compute(gram_);
+    lambda_ = gram_ldlt_.solve(rhs_);
+    f_.noalias() = AW_.transpose() * lambda_;
+    residual_.noalias() = Aaug_ * f_;
+    residual_ -= rhs_;
+    if (!f_.allFinite() || !(residual_.cwiseAbs().maxCoeff() <= 1e-6 * (1.0 + rhs_.cwiseAbs().maxCoeff()))) return false;
     if (mode_ == Distribution::MinTorque) {
       Zf_.setIdentity();
       Awork_ = Amap_;
       solvers::eliminateRowSpace(Awork_.block(0, 0, 6, nf_), Zf_.block(0, 0, nf_, nf_), 1e-12, order_f_, scratch_f_);
     }
+    return true;
   }
 
   // After the recursion (q'' fixed): z = argmin |tau0 + G z|^2 subject to the
@@ -392,6 +484,11 @@ class TsidSolver final : public HierarchySolver {
       dd_.noalias() = D_ * f_;
       p.l = dl_ - dd_;
       p.u = du_ - dd_;
+      for (std::size_t i = 0; i < enabled_.size(); ++i)
+        if (!enabled_[i]) {
+          p.l.segment(rows_per_contact_ * i, rows_per_contact_).setConstant(-kInf);
+          p.u.segment(rows_per_contact_ * i, rows_per_contact_).setConstant(kInf);
+        }
     }
     const QpStatus status = qp_->solve(p, qp_result_);
     if (status != QpStatus::Optimal) return false;
@@ -413,7 +510,12 @@ class TsidSolver final : public HierarchySolver {
   const VariableLayout& layout_;
   Distribution mode_ = Distribution::None;
   std::string com_task_name_;
-  int com_task_ = -1, nf_ = 0, nz_ = 0, n_in_ = 0;
+  int com_task_ = -1, nf_ = 0, nz_ = 0, n_in_ = 0, ne_ = 0, rows_per_contact_ = 0;
+  std::vector<int> fo_, contact_constraint_, setpoint_tasks_;
+  std::vector<char> enabled_;
+  MatrixX Aaug_, AW_, gram_;
+  VectorX rhs_, lambda_, residual_, winv_eff_;
+  Eigen::LDLT<MatrixX> gram_ldlt_;
   double angular_gain_ = 1.0, moment_weight_ = 1e4, mu_ = 0.0, min_normal_ = 0.0, max_mx_ = 0.0, mass_ = 0.0;
   bool use_cop_ = false;
   Vector3 gravity_ = Vector3::Zero();

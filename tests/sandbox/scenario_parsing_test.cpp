@@ -98,4 +98,35 @@ TEST(ScenarioParsing, BadTaskNamesAreFoundAgainstTheController) {
   EXPECT_NE(e.find("unknown robot frame 'lwr_eee'"), std::string::npos) << e;
 }
 
+// H2(b): the list form of wrench_estimation and arm_force_regulation.
+TEST(ScenarioParsing, WrenchEstimationListAndArmForces) {
+  std::string e = loadError("est_both.yaml",
+                            "ft_sensors: [a]\nwrench_estimation:\n  sensor: a\n  contacts:\n    - {frame: f, object: o}\n");
+  EXPECT_NE(e.find("est_both.yaml:4: "), std::string::npos) << e;
+  EXPECT_NE(e.find("not both"), std::string::npos) << e;
+  e = loadError("est_type.yaml", "ft_sensors: [a]\nwrench_estimation:\n  contacts:\n    - {frame: f, type: torque, object: o}\n");
+  EXPECT_NE(e.find("est_type.yaml:5: "), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown contact type 'torque'"), std::string::npos) << e;
+  e = loadError("est_twice.yaml",
+                "ft_sensors: [a]\nwrench_estimation:\n  contacts:\n    - {frame: f, object: o}\n    - {frame: f, object: o}\n");
+  EXPECT_NE(e.find("est_twice.yaml:6: "), std::string::npos) << e;
+  EXPECT_NE(e.find("listed twice"), std::string::npos) << e;
+  e = loadError("est_nosensors.yaml", "wrench_estimation:\n  contacts:\n    - {frame: f, object: o}\n");
+  EXPECT_NE(e.find("est_nosensors.yaml:3: "), std::string::npos) << e;
+  EXPECT_NE(e.find("ft_sensors"), std::string::npos) << e;
+  e = loadError("arm_value.yaml", "arm_force_regulation:\n  - {frame: f, object: o, value: -3}\n");
+  EXPECT_NE(e.find("arm_value.yaml:3: "), std::string::npos) << e;
+  EXPECT_NE(e.find("must be > 0"), std::string::npos) << e;
+  e = loadError("arm_key.yaml", "arm_force_regulation:\n  - {frame: f, object: o, value: 3, setle: 1}\n");
+  EXPECT_NE(e.find("arm_key.yaml:3: "), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key 'setle'"), std::string::npos) << e;
+  const auto s = hierarch::sandbox::loadScenario(std::string(HIERARCH_SCENARIOS_DIR) + "/h2b_arms_on_table.yaml");
+  ASSERT_EQ(s.estimation_contacts.size(), 4u);
+  EXPECT_EQ(s.estimation_contacts[0].type, "wrench");
+  EXPECT_EQ(s.estimation_contacts[3].frame, "l_forearm");
+  ASSERT_EQ(s.arm_forces.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.arm_forces[0].value, 15.0);
+  EXPECT_EQ(s.states.size(), 5u);
+}
+
 }  // namespace

@@ -33,6 +33,34 @@ TEST(SolverNoAllocation, Tsid) {
   EXPECT_EQ(allocations("humanoid32_standing.yaml", "tsid"), 0);
 }
 
+// H2(b): the momentum distribution with point contacts switched on at run
+// time and world-axes wrench set-points (h2b_controller.yaml).
+TEST(SolverNoAllocation, TsidForceDistributionWithArmSetPoints) {
+  auto controller = Controller::fromFile(std::string(HIERARCH_CONFIGS_DIR) + "/../scenarios/h2b_controller.yaml");
+  RobotState state = controller->initialState();
+  ASSERT_EQ(controller->update(state, 0.0).status, SolveStatus::Optimal);
+  controller->setConstraintEnabled("r_forearm_contact", true);
+  controller->update(state, 0.001);
+  VectorX target = VectorX::Zero(3);
+  target[2] = 15.0;
+  const std::string left = "l_forearm_contact", right = "r_forearm_contact";
+  Task& left_force = controller->task("l_arm_force");
+  // The switches themselves are event handling (Controller::constraint's name
+  // lookup may allocate); only the control steps are counted.
+  long allocations = 0;
+  for (int k = 0; k < 10; ++k) {
+    state.v[0] += 0.001;
+    if (k == 3) controller->setConstraintEnabled(left, true);
+    if (k == 5) left_force.setTarget(target);
+    if (k == 8) controller->setConstraintEnabled(right, false);
+    test::startCountingAllocations();
+    const SolveStatus status = controller->update(state, 0.002 + 0.001 * k).status;
+    allocations += test::stopCountingAllocations();
+    EXPECT_EQ(status, SolveStatus::Optimal) << k;
+  }
+  EXPECT_EQ(allocations, 0);
+}
+
 }  // namespace
 }  // namespace hierarch
 

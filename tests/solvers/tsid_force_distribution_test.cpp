@@ -179,5 +179,132 @@ TEST(TsidForceDistribution, ConfigurationErrors) {
   EXPECT_THROW(make(yaml("momentum", ", com_task: posture")), ConfigError);
 }
 
+// ---- H2(b): point contacts, disabled contacts and wrench set-points --------
+
+// Two feet (planar) and two forearm point contacts with world-axes wrench tasks
+// as set-points; `arms`: the enabled flag of both forearm contacts.
+std::string armsYaml(bool arms, const std::string& distribution = "momentum", const std::string& r_target = "[0, 0, 15]") {
+  std::ostringstream y;
+  y << "robot: {urdf: " << test::projectModel("humanoid32") << ", base: floating}\n"
+    << "control_period: 0.001\n"
+    << "initial_state: {base_pose: [0, 0, 0.62, 0, 0, 0, 1], joints: {r_shoulder_pitch: -0.5, r_elbow: 1.0708,"
+    << " l_shoulder_pitch: -0.5, l_elbow: 1.0708}}\n"
+    << "tasks:\n"
+    << "  - {name: r_force, type: wrench, contact: r_arm, axes: world, target: " << r_target << "}\n"
+    << "  - {name: l_force, type: wrench, contact: l_arm, axes: world, target: [1, -2, 12]}\n"
+    << "  - {name: com, type: com, kp: 30, kd: 12}\n"
+    << "  - {name: posture, type: posture, kp: 10, kd: 6}\n"
+    << "constraints:\n"
+    << "  - {name: dynamics, type: equation-of-motion}\n"
+    << "  - {name: left_foot, type: contact, frame: l_sole, contact_type: planar}\n"
+    << "  - {name: right_foot, type: contact, frame: r_sole, contact_type: planar}\n"
+    << "  - {name: r_arm, type: contact, frame: r_forearm, contact_type: point, enabled: " << (arms ? "true" : "false") << "}\n"
+    << "  - {name: l_arm, type: contact, frame: l_forearm, contact_type: point, enabled: " << (arms ? "true" : "false") << "}\n"
+    << "solver: {type: tsid, levels: [[r_force, l_force, com], [posture]], force_distribution: " << distribution
+    << ", angular_momentum_gain: 2}\nqp: {type: active-set}\n";
+  return y.str();
+}
+
+// The total wrench at the CoM of the layout's wrenches (origins, local axes), any contact size.
+Vector6 totalAtCom(const Controller& c, const Data& data, const VectorX& w) {
+  Vector6 total = Vector6::Zero();
+  for (const ContactVariable& cv : c.layout().contacts()) {
+    const Transform& X = data.oMf[cv.frame];
+    const int o = cv.offset - c.layout().wrenchOffset();
+    const Vector3 f = X.rotation * w.segment<3>(o);
+    total.head<3>() += f;
+    total.tail<3>() += (X.translation - data.com).cross(f);
+    if (cv.dimension == 6) total.tail<3>() += X.rotation * w.segment<3>(o + 3);
+  }
+  return total;
+}
+
+Vector6 momentumRateTarget(Controller& c, const Data& data, const RobotState& s) {
+  const auto& com = static_cast<const MotionTask&>(c.task("com"));
+  const Vector3 xdd = com.vector() + com.drift();
+  const Vector6 h = centroidalMomentum(c.model(), const_cast<Data&>(data), s.q, s.v);
+  Vector6 target;
+  target << c.model().totalMass() * (xdd - c.model().gravity), -2.0 * h.tail<3>();
+  return target;
+}
+
+// Each arm's force (world axes) is its set-point to 1e-9, the feet take the
+// rest: the total still meets the momentum-rate reference, and the
+// accelerations realise it (Nori et al. eq. 16 with w_ra = w_d, w_la = w_d).
+TEST(TsidForceDistribution, ArmSetPointsAreMetAndTheFeetTakeTheRest) {
+  auto c = make(armsYaml(true));
+  std::mt19937 gen(5);
+  for (int trial = 0; trial < 10; ++trial) {
+    const RobotState s = randomState(*c, gen, trial == 0 ? 0.0 : 0.1);
+    const Command& cmd = c->update(s, 0.0);
+    ASSERT_EQ(cmd.status, SolveStatus::Optimal) << cmd.message;
+    Data data(c->model());
+    computeControlQuantities(c->model(), data, s);
+    centroidalMomentumMatrix(c->model(), data, s.q);
+    const VariableLayout& layout = c->layout();
+    const auto force = [&](const char* name) {
+      const ContactVariable& cv = layout.contacts()[layout.findContact(name)];
+      return Vector3(data.oMf[cv.frame].rotation * cmd.wrenches.segment<3>(cv.offset - layout.wrenchOffset()));
+    };
+    EXPECT_LT((force("r_arm") - Vector3(0, 0, 15)).norm(), 1e-9) << "trial " << trial;
+    EXPECT_LT((force("l_arm") - Vector3(1, -2, 12)).norm(), 1e-9) << "trial " << trial;
+    const Vector6 target = momentumRateTarget(*c, data, s);
+    EXPECT_LT((totalAtCom(*c, data, cmd.wrenches) - target).norm(), 1e-9 * (1.0 + target.norm())) << "trial " << trial;
+    Vector6 hdot = centroidalMomentumMatrix(c->model(), data, s.q) * cmd.qdd + centroidalMomentumDrift(c->model(), data, s.q, s.v);
+    Vector6 expected = totalAtCom(*c, data, cmd.wrenches);
+    expected.head<3>() += c->model().totalMass() * c->model().gravity;
+    EXPECT_LT((hdot - expected).norm(), 1e-6 * (1.0 + expected.norm())) << "trial " << trial;
+    if (trial == 0) {  // at rest: the feet carry the weight minus the 27 N of the arms' vertical set-points
+      const double feet_fz = cmd.wrenches[2] + cmd.wrenches[8];
+      EXPECT_NEAR(feet_fz, c->model().totalMass() * 9.81 - 27.0, 0.5);
+    }
+  }
+}
+
+// Disabled contacts get no wrench (their set-points are dropped), the feet
+// meet the momentum rate alone, as without the arms; enabling at run time
+// brings the set-points in, disabling again takes them out.
+TEST(TsidForceDistribution, DisabledContactsGetNoWrenchAndSwitchAtRunTime) {
+  auto c = make(armsYaml(false));
+  RobotState s = c->initialState();
+  const Command& cmd = c->update(s, 0.0);
+  ASSERT_EQ(cmd.status, SolveStatus::Optimal) << cmd.message;
+  const VariableLayout& layout = c->layout();
+  const int r = layout.contacts()[layout.findContact("r_arm")].offset - layout.wrenchOffset();
+  const int l = layout.contacts()[layout.findContact("l_arm")].offset - layout.wrenchOffset();
+  EXPECT_LT(cmd.wrenches.segment<3>(r).norm(), 1e-12);
+  EXPECT_LT(cmd.wrenches.segment<3>(l).norm(), 1e-12);
+  Data data(c->model());
+  computeControlQuantities(c->model(), data, s);
+  centroidalMomentumMatrix(c->model(), data, s.q);
+  const Vector6 target = momentumRateTarget(*c, data, s);
+  EXPECT_LT((totalAtCom(*c, data, cmd.wrenches) - target).norm(), 1e-9 * (1.0 + target.norm()));
+  c->setConstraintEnabled("r_arm", true);
+  const Command& on = c->update(s, 0.001);
+  ASSERT_EQ(on.status, SolveStatus::Optimal) << on.message;
+  const Vector3 fr = data.oMf[c->model().frameIndex("r_forearm")].rotation * on.wrenches.segment<3>(r);
+  EXPECT_LT((fr - Vector3(0, 0, 15)).norm(), 1e-9);
+  EXPECT_LT(on.wrenches.segment<3>(l).norm(), 1e-12);
+  c->setConstraintEnabled("r_arm", false);
+  const Command& off = c->update(s, 0.002);
+  ASSERT_EQ(off.status, SolveStatus::Optimal) << off.message;
+  EXPECT_LT(off.wrenches.segment<3>(r).norm(), 1e-12);
+}
+
+// Set-points the contacts cannot meet together with the momentum rate are
+// reported (Infeasible), not silently violated: here a "set-point" that asks
+// the right arm for the whole weight and more while the feet are disabled.
+TEST(TsidForceDistribution, InconsistentSetPointsAreInfeasible) {
+  auto c = make(armsYaml(true, "momentum", "[0, 0, 400]"));
+  c->setConstraintEnabled("left_foot", false);
+  c->setConstraintEnabled("right_foot", false);
+  const Command& cmd = c->update(c->initialState(), 0.0);
+  EXPECT_EQ(cmd.status, SolveStatus::Infeasible);
+}
+
+TEST(TsidForceDistribution, MinTorqueRefusesPointContactsAndSetPoints) {
+  EXPECT_THROW(make(armsYaml(true, "min-torque")), ConfigError);
+}
+
 }  // namespace
 }  // namespace hierarch

@@ -29,6 +29,11 @@ struct PlotRequest {
   // Balancing: CoM (y) against its reference, |tau|, per foot CoP y and M_x.
   int com_y = -1, com_ref_y = -1, tau_norm = -1;
   std::vector<int> cop_y, moment_x;
+  // Arm force regulation: Bullet's normal force per arm and its set value.
+  std::vector<int> arm_forces;
+  std::vector<double> arm_force_values;
+  // Several estimated contacts: first of 3 columns each (estimated, Bullet).
+  std::vector<int> estimated_forces, bullet_forces;
 };
 
 struct PlotResult {

@@ -31,6 +31,14 @@ struct RunMetrics {
   /// in metrics.json only then.
   bool has_wrench_estimation = false;
   double wrench_estimation_rms_error = 0.0;
+  /// The list form: the rms per contact frame (written as
+  /// wrench_estimation_rms_error_per_contact; the overall key pools them).
+  std::vector<std::pair<std::string, double>> wrench_estimation_per_contact;
+  /// With `arm_force_regulation`: rms of Bullet's normal force - set value (N),
+  /// pooled over the arms and per arm frame.
+  bool has_arm_forces = false;
+  double arm_force_rms_error = 0.0;
+  std::vector<std::pair<std::string, double>> arm_force_per_contact;
   std::vector<PhaseMetrics> phases;
   /// With `force_tasks` (ForceTaskFeedback): rms of F - F_ref over the steady
   /// periods, max |F - F_ref| over the settling ones (N), steady time (s).

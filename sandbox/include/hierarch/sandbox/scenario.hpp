@@ -75,6 +75,22 @@ struct ForceTaskSpec {
   ConfigNode node;
 };
 
+/// `wrench_estimation: {contacts: [...]}` entry: one contact of the joint
+/// estimate (every F/T sensor of `ft_sensors`), compared with Bullet's contact
+/// force between `frame`'s link and `object`.
+struct EstimationContactSpec {
+  std::string frame, type = "force", object;
+  ConfigNode node;
+};
+
+/// `arm_force_regulation:` entry: Bullet's normal force between `frame`'s link
+/// and `object` against the set value (N), from `settle` s after its first contact.
+struct ArmForceSpec {
+  std::string frame, object;
+  double value = 0.0, settle = 0.5;
+  ConfigNode node;
+};
+
 struct Scenario {
   std::string file;
   std::string name;           ///< `name:` or the file's stem
@@ -100,6 +116,10 @@ struct Scenario {
   std::string estimation_sensor, estimation_frame, estimation_type = "force", estimation_object;
   double estimation_settle = 0.0;  ///< s after the first contact before the error counts
   ConfigNode wrench_estimation_node;
+  /// The list form `wrench_estimation: {contacts: [{frame, type, object}], settle}`
+  /// (several contacts estimated together from all `ft_sensors`); empty: the single form.
+  std::vector<EstimationContactSpec> estimation_contacts;
+  std::vector<ArmForceSpec> arm_forces;  ///< `arm_force_regulation:` (arm_force_rms_error)
   std::vector<ForceTaskSpec> force_tasks;  ///< `force_tasks:` measured forces fed to force tasks
   std::vector<FootSpec> feet;           ///< `feet:` (balancing metrics when not empty)
   std::string com_task = "com";         ///< `com_task:` the CoM task of the balancing metrics
