@@ -108,7 +108,7 @@ target_compile_definitions(ghc_no_allocation_test PRIVATE HIERARCH_CONFIGS_DIR="
 
 # Bullet sandbox (issue 5): scenario parsing, the spring table, a short K1 run.
 foreach(sandbox_test scenario_parsing_test spring_table_test k1_run_test kuka_scenarios_test balance_scenarios_test
-    table_push_scenarios_test icub_balance_test robot_colliders_test)
+    table_push_scenarios_test icub_balance_test icub_table_push_test robot_colliders_test)
   hierarch_test(${sandbox_test} sandbox/${sandbox_test}.cpp)
   target_compile_definitions(${sandbox_test} PRIVATE HIERARCH_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/sandbox/scenarios")
   add_dependencies(${sandbox_test} hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_ghc
@@ -122,6 +122,8 @@ target_compile_definitions(balance_scenarios_test PRIVATE COM_RMS_BOUND=1e-3   #
 target_compile_definitions(icub_balance_test PRIVATE ICUB_H2A_SECONDS=4.0 ICUB_H3_SECONDS=2.5
                                                      ICUB_COM_RMS_BOUND=1e-3 ICUB_H3_COM_RMS_BOUND=2e-3
                                                      ICUB_SLIP_BOUND=4e-3 ICUB_TORQUE_RATIO=0.85)
+# iCub H1 (table push, quasi-static GHC): 8.4 s of each rearrangement period, docs/results.md (H1, iCub).
+target_compile_definitions(icub_table_push_test PRIVATE ICUB_H1_SECONDS=8.4)
 
 # Estimation from F/T sensors (sensor joints, sub-trees, contact wrenches) and CoP / FRI.
 hierarch_test(sensor_joints_test estimation/sensor_joints_test.cpp)
