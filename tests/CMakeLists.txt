@@ -108,7 +108,7 @@ target_compile_definitions(ghc_no_allocation_test PRIVATE HIERARCH_CONFIGS_DIR="
 
 # Bullet sandbox (issue 5): scenario parsing, the spring table, a short K1 run.
 foreach(sandbox_test scenario_parsing_test spring_table_test k1_run_test kuka_scenarios_test balance_scenarios_test
-    table_push_scenarios_test icub_balance_test icub_table_push_test robot_colliders_test)
+    table_push_scenarios_test icub_balance_test icub_table_push_test icub_ft_sensing_test robot_colliders_test)
   hierarch_test(${sandbox_test} sandbox/${sandbox_test}.cpp)
   target_compile_definitions(${sandbox_test} PRIVATE HIERARCH_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/sandbox/scenarios")
   add_dependencies(${sandbox_test} hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_ghc
