@@ -51,7 +51,7 @@ void expectPushesAndStands(const std::string& scenario) {
   EXPECT_LT(m.max_foot_slip, 2e-3) << scenario;     // measured 0.4 mm
   EXPECT_LT(m.com_rms_error, 8e-3) << scenario;     // measured 3.8-3.9 mm (the CoM is moved 3 cm forward first)
   ASSERT_TRUE(m.has_force_tasks);
-  EXPECT_GT(m.force_steady_time, 3.0) << scenario;  // both hands reached steady contact (2.1 + 2.1 s)
+  EXPECT_GT(m.force_steady_time, 3.0) << scenario;  // both hands reached steady contact (2.0 + 2.0 s)
   EXPECT_LT(m.force_rms_error, 3.0) << scenario;    // measured 1.6-1.7 N on 30 N
   EXPECT_GT(m.force_peak_error_after_transition, 5.0) << scenario;   // the rearrangement's transient is seen ...
   EXPECT_LT(m.force_peak_error_after_transition, 40.0) << scenario;  // ... and bounded (measured 23-25 N)
