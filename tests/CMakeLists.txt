@@ -108,7 +108,8 @@ target_compile_definitions(ghc_no_allocation_test PRIVATE HIERARCH_CONFIGS_DIR="
 
 # Bullet sandbox (issue 5): scenario parsing, the spring table, a short K1 run.
 foreach(sandbox_test scenario_parsing_test spring_table_test k1_run_test kuka_scenarios_test balance_scenarios_test
-    table_push_scenarios_test icub_balance_test robot_colliders_test balance_h2b_test)
+    table_push_scenarios_test icub_balance_test icub_table_push_test icub_ft_sensing_test robot_colliders_test
+    balance_h2b_test)
   hierarch_test(${sandbox_test} sandbox/${sandbox_test}.cpp)
   target_compile_definitions(${sandbox_test} PRIVATE HIERARCH_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/sandbox/scenarios")
   add_dependencies(${sandbox_test} hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_ghc
@@ -127,6 +128,8 @@ target_compile_definitions(icub_balance_test PRIVATE ICUB_H2A_SECONDS=4.0 ICUB_H
 # CoM rms 1.4e-4 m, estimation rms 0.67 / 0.57 N (feet), 0.32 / 0.42 N (forearms).
 target_compile_definitions(balance_h2b_test PRIVATE H2B_DURATION=3.0 H2B_COM_RMS_BOUND=5e-4
   H2B_ARM_FORCE_BOUND=2.5 H2B_FOOT_ESTIMATION_BOUND=1.0 H2B_ARM_ESTIMATION_BOUND=0.75)
+# iCub H1 (table push, quasi-static GHC): 8.4 s of each rearrangement period, docs/results.md (H1, iCub).
+target_compile_definitions(icub_table_push_test PRIVATE ICUB_H1_SECONDS=8.4)
 
 # Estimation from F/T sensors (sensor joints, sub-trees, contact wrenches) and CoP / FRI.
 hierarch_test(sensor_joints_test estimation/sensor_joints_test.cpp)
