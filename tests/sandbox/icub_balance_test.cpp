@@ -10,25 +10,15 @@
 #include <string>
 
 #include "hierarch/sandbox/simulation_runner.hpp"
+#include "support/scenario_run.hpp"
 #include "support/test_models.hpp"
 
 namespace {
 
 using hierarch::sandbox::RunResult;
 
-std::string icubModel() { return hierarch::test::sharedModelsDir() + "/icub_genova04/model.urdf"; }
-
-#define SKIP_WITHOUT_ICUB()                                                                         \
-  if (!std::filesystem::exists(icubModel()))                                                        \
-  GTEST_SKIP() << "the iCub model " << icubModel()                                                  \
-               << " is absent (../shared/models beside the project); the iCub scenarios are skipped"
-
 RunResult run(const std::string& scenario, double duration) {
-  hierarch::sandbox::RunOptions options;
-  options.plots = false;
-  options.duration = duration;
-  options.out_dir = (std::filesystem::temp_directory_path() / ("hierarch_icub_" + scenario)).string();
-  return hierarch::sandbox::runScenario(std::string(HIERARCH_SCENARIOS_DIR) + "/icub/" + scenario + ".yaml", options);
+  return hierarch::test::runShippedScenario("icub/" + scenario, duration);
 }
 
 void expectStood(const RunResult& r, double com_rms_bound) {

@@ -13,11 +13,10 @@
 #include <vector>
 
 #include "hierarch/sandbox/simulation_runner.hpp"
+#include "support/scenario_run.hpp"
 #include "support/test_models.hpp"
 
 namespace {
-
-std::string icubModel() { return hierarch::test::sharedModelsDir() + "/icub_genova04/model.urdf"; }
 
 // The value of column `name` in the last row of a log.csv.
 double lastValue(const std::string& csv_path, const std::string& name) {
@@ -40,13 +39,8 @@ double lastValue(const std::string& csv_path, const std::string& name) {
 // after the first contact (0.024 N at rest from 2 s: the contact points lie along the forearm
 // from the estimator's point).
 TEST(IcubFtSensingH4, EstimatedForearmForceMatchesBulletsContactForce) {
-  if (!std::filesystem::exists(icubModel()))
-    GTEST_SKIP() << "the iCub model " << icubModel()
-                 << " is absent (../shared/models beside the project); the iCub scenarios are skipped";
-  hierarch::sandbox::RunOptions options;
-  options.plots = false;
-  options.out_dir = (std::filesystem::temp_directory_path() / "hierarch_icub_h4_forearm_press").string();
-  const auto r = hierarch::sandbox::runScenario(std::string(HIERARCH_SCENARIOS_DIR) + "/icub/h4_forearm_press.yaml", options);
+  SKIP_WITHOUT_ICUB();
+  const auto r = hierarch::test::runShippedScenario("icub/h4_forearm_press", -1.0);  // its own 4 s
   EXPECT_EQ(r.failed_steps, 0) << r.first_failure;
   ASSERT_TRUE(r.metrics.has_wrench_estimation);
   EXPECT_LE(r.metrics.wrench_estimation_rms_error, 0.1);  // 0.5 % of the press

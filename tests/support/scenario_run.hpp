@@ -1,10 +1,13 @@
 #pragma once
-// Runs a shipped scenario (sandbox/scenarios/NAME.yaml) for the sandbox tests:
-// no plots, a given duration, outputs in the temporary directory.
+// Runs a shipped scenario (sandbox/scenarios/NAME.yaml, NAME may be in a
+// subfolder, e.g. "icub/h2a_com_sinusoid") for the sandbox tests: no plots, a
+// given duration, outputs in the temporary directory. And the skip of the
+// scenarios on the real iCub when ../shared/models is absent.
 #include <filesystem>
 #include <string>
 
 #include "hierarch/sandbox/simulation_runner.hpp"
+#include "support/test_models.hpp"
 
 namespace hierarch::test {
 
@@ -12,8 +15,20 @@ inline sandbox::RunResult runShippedScenario(const std::string& scenario, double
   sandbox::RunOptions options;
   options.plots = false;
   options.duration = duration;
-  options.out_dir = (std::filesystem::temp_directory_path() / ("hierarch_" + scenario)).string();
+  std::string out = "hierarch_" + scenario;
+  for (char& c : out)
+    if (c == '/') c = '_';
+  options.out_dir = (std::filesystem::temp_directory_path() / out).string();
   return sandbox::runScenario(std::string(HIERARCH_SCENARIOS_DIR) + "/" + scenario + ".yaml", options);
 }
 
+/// The real iCub model (read where it is, never copied into the project).
+inline std::string icubModel() { return sharedModelsDir() + "/icub_genova04/model.urdf"; }
+
 }  // namespace hierarch::test
+
+/// Skips the calling test when the iCub model is absent.
+#define SKIP_WITHOUT_ICUB()                                                                          \
+  if (!std::filesystem::exists(hierarch::test::icubModel()))                                         \
+  GTEST_SKIP() << "the iCub model " << hierarch::test::icubModel()                                   \
+               << " is absent (../shared/models beside the project); the iCub scenarios are skipped"
