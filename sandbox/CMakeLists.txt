@@ -15,6 +15,7 @@ add_library(hierarch_sandbox SHARED
   src/simulation_log.cpp
   src/run_metrics.cpp
   src/gnuplot_plots.cpp
+  src/controller_config_tasks.cpp
   src/force_task_feedback.cpp
   src/simulation_runner.cpp
 )

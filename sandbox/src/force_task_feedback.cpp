@@ -5,36 +5,24 @@
 #include <limits>
 
 #include "hierarch/config/closest_name.hpp"
+#include "hierarch/sandbox/controller_config_tasks.hpp"
 
 namespace hierarch::sandbox {
-namespace {
-
-/// The `frame` key of the controller config's task `name` ("" when absent).
-std::string taskFrame(const ConfigNode& controller, const std::string& name) {
-  const YAML::Node tasks = controller.yaml()["tasks"];
-  if (tasks.IsSequence())
-    for (const YAML::Node& t : tasks)
-      if (t.IsMap() && t["name"].IsScalar() && t["name"].as<std::string>() == name && t["frame"].IsScalar())
-        return t["frame"].as<std::string>();
-  return "";
-}
-
-}  // namespace
 
 ForceTaskFeedback::ForceTaskFeedback(const Scenario& scenario, Controller& controller, const SimulationWorld& world,
                                      const ScenarioDirector& director, SimulationLog& log)
     : controller_(controller), world_(world), director_(director), dt_(controller.controlPeriod()) {
   std::vector<std::string> objects;
   for (int o = 0; o < world.numObjects(); ++o) objects.push_back(world.object(o).name);
+  std::vector<std::string> names;
+  for (int k = 0; k < controller.numTasks(); ++k) names.push_back(controller.task(k).name());
   for (const ForceTaskSpec& spec : scenario.force_tasks) {
     const int index = controller.taskIndex(spec.task);
-    std::vector<std::string> names;
-    for (int k = 0; k < controller.numTasks(); ++k) names.push_back(controller.task(k).name());
     if (index < 0)
       spec.node.failAt("task", "unknown task '" + spec.task + "'" + closestNameSuffix(spec.task, names));
     Channel c;
     c.task = spec.task;
-    const std::string frame = spec.frame.empty() ? taskFrame(scenario.controller, spec.task) : spec.frame;
+    const std::string frame = spec.frame.empty() ? configTaskKey(scenario.controller, spec.task, "frame") : spec.frame;
     if (frame.empty()) spec.node.failAt("frame", "missing: the task has no frame to take");
     c.link = world.robotContactLink(frame);
     if (c.link < -1) spec.node.failAt("frame", "unknown robot frame '" + frame + "'");

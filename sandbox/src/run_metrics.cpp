@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "hierarch/sandbox/json_writer.hpp"
+#include "hierarch/sandbox/settled_rms.hpp"
 
 namespace hierarch::sandbox {
 
@@ -15,9 +16,7 @@ void computeRunMetrics(SimulationLog& log, const MetricsColumns& c, const std::v
   m.min_obstacle_distance = c.distance >= 0 ? std::numeric_limits<double>::infinity() : nan;
   m.max_abs_joint_velocity = 0.0;
   m.max_torque_violation = 0.0;
-  double force_sq = 0.0;
-  int force_n = 0;
-  double first_contact = std::numeric_limits<double>::infinity();
+  SettledRms force(c.force_settle);
   for (int r = 0; r < rows; ++r) {
     for (const int col : c.v) m.max_abs_joint_velocity = std::max(m.max_abs_joint_velocity, std::abs(log.at(r, col)));
     for (std::size_t k = 0; k < c.tau.size(); ++k) {
@@ -25,30 +24,24 @@ void computeRunMetrics(SimulationLog& log, const MetricsColumns& c, const std::v
       if (excess > m.max_torque_violation) m.max_torque_violation = excess;
     }
     if (c.distance >= 0) m.min_obstacle_distance = std::min(m.min_obstacle_distance, log.at(r, c.distance));
-    if (c.contact_force >= 0 && log.at(r, c.contact_force) > 0.0 && std::isinf(first_contact))
-      first_contact = log.at(r, c.time);
-    if (c.contact_force >= 0 && log.at(r, c.contact_force) > 0.0 &&
-        log.at(r, c.time) >= first_contact + c.force_settle - 1e-9) {
-      const double e = log.at(r, c.contact_force) - c.force_reference;
-      force_sq += e * e;
-      ++force_n;
+    if (c.contact_force >= 0) {
+      const double f = log.at(r, c.contact_force), t = log.at(r, c.time);
+      force.observe(t, f > 0.0);
+      if (f > 0.0 && force.settled(t)) force.add((f - c.force_reference) * (f - c.force_reference));
     }
   }
-  m.contact_force_rms_error = c.contact_force < 0 ? nan : (force_n > 0 ? std::sqrt(force_sq / force_n) : nan);
+  m.contact_force_rms_error = c.contact_force < 0 ? nan : force.rms();
   m.has_wrench_estimation = c.estimated_force >= 0;
   if (m.has_wrench_estimation) {
-    double sq = 0.0, first = std::numeric_limits<double>::infinity();
-    int n = 0;
+    SettledRms estimation(c.estimation_settle);
     for (int r = 0; r < rows; ++r) {
       Vector3 e, b;
       for (int k = 0; k < 3; ++k) e[k] = log.at(r, c.estimated_force + k), b[k] = log.at(r, c.bullet_force + k);
-      if (!(b.norm() > 0.0)) continue;  // not in contact
-      if (std::isinf(first)) first = log.at(r, c.time);
-      if (log.at(r, c.time) < first + c.estimation_settle - 1e-9) continue;
-      sq += (e - b).squaredNorm();
-      ++n;
+      const bool in_contact = b.norm() > 0.0;
+      estimation.observe(log.at(r, c.time), in_contact);
+      if (in_contact && estimation.settled(log.at(r, c.time))) estimation.add((e - b).squaredNorm());
     }
-    m.wrench_estimation_rms_error = n > 0 ? std::sqrt(sq / n) : nan;
+    m.wrench_estimation_rms_error = estimation.rms();
   }
 
   // Jerk by second differences of the measured joint velocities:
@@ -89,6 +82,17 @@ void computeRunMetrics(SimulationLog& log, const MetricsColumns& c, const std::v
   }
 }
 
+namespace {
+
+/// "key": {name: value, ...}
+void writeNamedValues(JsonWriter& w, const char* key, const std::vector<std::pair<std::string, double>>& values) {
+  w.key(key).beginObject();
+  for (const auto& [name, value] : values) w.key(name).value(value);
+  w.endObject();
+}
+
+}  // namespace
+
 std::string metricsJson(const RunMetrics& m) {
   JsonWriter w;
   w.beginObject();
@@ -104,16 +108,11 @@ std::string metricsJson(const RunMetrics& m) {
   w.key("integrated_jerk_total").value(m.integrated_jerk_total);
   w.key("contact_force_rms_error").value(m.contact_force_rms_error);
   if (m.has_wrench_estimation) w.key("wrench_estimation_rms_error").value(m.wrench_estimation_rms_error);
-  if (!m.wrench_estimation_per_contact.empty()) {
-    w.key("wrench_estimation_rms_error_per_contact").beginObject();
-    for (const auto& [frame, e] : m.wrench_estimation_per_contact) w.key(frame).value(e);
-    w.endObject();
-  }
+  if (!m.wrench_estimation_per_contact.empty())
+    writeNamedValues(w, "wrench_estimation_rms_error_per_contact", m.wrench_estimation_per_contact);
   if (m.has_arm_forces) {
     w.key("arm_force_rms_error").value(m.arm_force_rms_error);
-    w.key("arm_force_rms_error_per_contact").beginObject();
-    for (const auto& [frame, e] : m.arm_force_per_contact) w.key(frame).value(e);
-    w.endObject();
+    writeNamedValues(w, "arm_force_rms_error_per_contact", m.arm_force_per_contact);
   }
   if (m.has_force_tasks) {
     w.key("force_rms_error").value(m.force_rms_error);
@@ -136,9 +135,7 @@ std::string metricsJson(const RunMetrics& m) {
     w.key("hierarchy").value(p.phase.hierarchy);
     w.key("t_start").value(p.phase.t_start);
     w.key("t_end").value(p.phase.t_end);
-    w.key("steady_state_error").beginObject();
-    for (const auto& [task, e] : p.steady_state_error) w.key(task).value(e);
-    w.endObject();
+    writeNamedValues(w, "steady_state_error", p.steady_state_error);
     w.endObject();
   }
   w.endArray();

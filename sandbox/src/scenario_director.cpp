@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "hierarch/config/closest_name.hpp"
+#include "hierarch/sandbox/controller_config_tasks.hpp"
 
 namespace hierarch::sandbox {
 namespace {
@@ -16,15 +17,6 @@ std::string fmt(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", x);
   return buf;
-}
-
-std::vector<std::string> configTaskNames(const ConfigNode& controller) {
-  std::vector<std::string> names;
-  const YAML::Node tasks = controller.yaml()["tasks"];
-  if (tasks.IsSequence())
-    for (const YAML::Node& t : tasks)
-      if (t.IsMap() && t["name"].IsScalar()) names.push_back(t["name"].as<std::string>());
-  return names;
 }
 
 const char* kindName(ScenarioEvent::Kind k) {

@@ -21,6 +21,13 @@ double positive(const ConfigNode& node, const std::string& key, double fallback,
   return x;
 }
 
+/// The `type` of an estimated contact: force (default) or wrench.
+std::string estimationContactType(const ConfigNode& node) {
+  const std::string type = node.get<std::string>("type", "force");
+  if (type != "force" && type != "wrench") node.failAt("type", "unknown contact type '" + type + "'; known: force, wrench");
+  return type;
+}
+
 std::vector<std::vector<std::string>> readLevels(const ConfigNode& node, const std::string& key) {
   const ConfigNode levels = node.child(key);
   if (!levels.valid() || !levels.isSequence() || levels.yaml().size() == 0)
@@ -296,9 +303,7 @@ Scenario parseScenario(const ConfigNode& root) {
         EstimationContactSpec spec;
         spec.node = c;
         spec.frame = c.get<std::string>("frame");
-        spec.type = c.get<std::string>("type", "force");
-        if (spec.type != "force" && spec.type != "wrench")
-          c.failAt("type", "unknown contact type '" + spec.type + "'; known: force, wrench");
+        spec.type = estimationContactType(c);
         spec.object = c.get<std::string>("object");
         for (const EstimationContactSpec& other : s.estimation_contacts)
           if (other.frame == spec.frame) c.failAt("frame", "contact frame '" + spec.frame + "' listed twice");
@@ -310,9 +315,7 @@ Scenario parseScenario(const ConfigNode& root) {
     } else {
       s.estimation_sensor = w.get<std::string>("sensor");
       s.estimation_frame = w.get<std::string>("contact_frame");
-      s.estimation_type = w.get<std::string>("type", "force");
-      if (s.estimation_type != "force" && s.estimation_type != "wrench")
-        w.failAt("type", "unknown contact type '" + s.estimation_type + "'; known: force, wrench");
+      s.estimation_type = estimationContactType(w);
       s.estimation_object = w.get<std::string>("object");
     }
     w.checkNoUnknownKeys();

@@ -14,9 +14,11 @@
 #include "hierarch/model/center_of_mass.hpp"
 #include "hierarch/model/kinematics.hpp"
 #include "hierarch/problem/controller.hpp"
+#include "hierarch/sandbox/controller_config_tasks.hpp"
 #include "hierarch/sandbox/force_task_feedback.hpp"
 #include "hierarch/sandbox/gnuplot_plots.hpp"
 #include "hierarch/sandbox/scenario_director.hpp"
+#include "hierarch/sandbox/settled_rms.hpp"
 #include "hierarch/sandbox/simulation_world.hpp"
 
 namespace hierarch::sandbox {
@@ -50,24 +52,6 @@ VectorX jointBounds(const Model& model, const VectorX& urdf_values, const Config
       out[model.bodies[body].idx_v - off] = kv.second.as<double>();
     }
   }
-  return out;
-}
-
-std::string firstCartesianFrame(const ConfigNode& controller) {
-  const YAML::Node tasks = controller.yaml()["tasks"];
-  if (tasks.IsSequence())
-    for (const YAML::Node& t : tasks)
-      if (t.IsMap() && t["type"].IsScalar() && t["type"].as<std::string>() == "cartesian" && t["frame"].IsScalar())
-        return t["frame"].as<std::string>();
-  return "";
-}
-
-std::vector<std::string> allTaskNames(const ConfigNode& controller) {
-  std::vector<std::string> out;
-  const YAML::Node tasks = controller.yaml()["tasks"];
-  if (tasks.IsSequence())
-    for (const YAML::Node& t : tasks)
-      if (t.IsMap() && t["name"].IsScalar()) out.push_back(t["name"].as<std::string>());
   return out;
 }
 
@@ -178,15 +162,14 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
   struct EstimatedContact {
     int frame = -1, link = -2, object = -1;
     int est_col = -1, bullet_col = -1;  ///< first of 3 columns each
-    double first_contact = std::numeric_limits<double>::infinity(), sq = 0.0;
-    int n = 0;
+    SettledRms error;
   };
   std::vector<EstimatedContact> estimated;
   const bool estimation_list = !scenario.estimation_contacts.empty();
   if (estimation_list) {
     std::vector<ContactSpec> specs;
     for (const EstimationContactSpec& c : scenario.estimation_contacts) {
-      EstimatedContact e;
+      EstimatedContact e{-1, -2, -1, -1, -1, SettledRms(scenario.estimation_settle)};
       e.link = contact_link(c.node, c.frame);
       e.object = object_index(c.node, c.object);
       estimated.push_back(e);
@@ -245,7 +228,7 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
   for (int i = 0; i < model.nv; ++i) v_cols.push_back(log.addColumn("v_" + model.velocity_names[i]));
   for (int k = 0; k < model.numActuated(); ++k)
     tau_cols.push_back(log.addColumn("tau_" + model.velocity_names[model.actuatedOffset() + k]));
-  const std::vector<std::string> task_names = allTaskNames(scenario.controller);
+  const std::vector<std::string> task_names = configTaskNames(scenario.controller);
   std::vector<int> err_cols;
   for (const std::string& t : task_names) {
     err_cols.push_back(log.addColumn("err_" + t));
@@ -283,12 +266,11 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
   // Arm force regulation: Bullet's normal force of each arm against its set value.
   struct ArmForce {
     int link = -2, object = -1, col = -1;
-    double first_contact = std::numeric_limits<double>::infinity(), sq = 0.0;
-    int n = 0;
+    SettledRms error;
   };
   std::vector<ArmForce> arm_forces;
   for (const ArmForceSpec& a : scenario.arm_forces) {
-    ArmForce af;
+    ArmForce af{-2, -1, -1, SettledRms(a.settle)};
     af.link = contact_link(a.node, a.frame);
     af.object = object_index(a.node, a.object);
     af.col = log.addColumn("arm_force_" + a.frame);
@@ -417,12 +399,9 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
       ArmForce& a = arm_forces[i];
       const double fn = world.normalContactForce(a.link, a.object);
       row[a.col] = fn;
-      if (fn > 0.0 && std::isinf(a.first_contact)) a.first_contact = t;
-      if (t >= a.first_contact + scenario.arm_forces[i].settle - 1e-9) {
-        const double e = fn - scenario.arm_forces[i].value;
-        a.sq += e * e;
-        ++a.n;
-      }
+      a.error.observe(t, fn > 0.0);  // from settle s after the first contact, in contact or not
+      const double e = fn - scenario.arm_forces[i].value;
+      if (a.error.settled(t)) a.error.add(e * e);
     }
     if (estimator && estimation_list) {
       world.readRobotState(measured);
@@ -433,11 +412,9 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
         const Vector3 f = estimation_data->oMf[c.frame].rotation * estimator->contactWrench(static_cast<int>(i)).head<3>();
         const Vector3 b = world.contactForce(c.link, c.object);
         for (int a = 0; a < 3; ++a) row[c.est_col + a] = f[a], row[c.bullet_col + a] = b[a];
-        if (!(b.norm() > 0.0)) continue;  // not in contact
-        if (std::isinf(c.first_contact)) c.first_contact = t;
-        if (t < c.first_contact + scenario.estimation_settle - 1e-9) continue;
-        c.sq += (f - b).squaredNorm();
-        ++c.n;
+        const bool in_contact = b.norm() > 0.0;
+        c.error.observe(t, in_contact);
+        if (in_contact && c.error.settled(t)) c.error.add((f - b).squaredNorm());
       }
     } else if (estimator) {
       // The state the readings belong to (after the step); static: q'' = 0.
@@ -504,29 +481,23 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
   m.max_step_time_us = step_max;
   computeRunMetrics(log, mc, director.phases(), dt, m);
   force_tasks.finish(m);
-  const double nan = std::numeric_limits<double>::quiet_NaN();
   if (estimation_list) {
     m.has_wrench_estimation = true;
-    double sq = 0.0;
-    int n = 0;
+    SettledRms pooled;
     for (std::size_t i = 0; i < estimated.size(); ++i) {
-      const EstimatedContact& c = estimated[i];
-      m.wrench_estimation_per_contact.emplace_back(scenario.estimation_contacts[i].frame,
-                                                   c.n > 0 ? std::sqrt(c.sq / c.n) : nan);
-      sq += c.sq, n += c.n;
+      m.wrench_estimation_per_contact.emplace_back(scenario.estimation_contacts[i].frame, estimated[i].error.rms());
+      pooled.pool(estimated[i].error);
     }
-    m.wrench_estimation_rms_error = n > 0 ? std::sqrt(sq / n) : nan;
+    m.wrench_estimation_rms_error = pooled.rms();
   }
   if (!arm_forces.empty()) {
     m.has_arm_forces = true;
-    double sq = 0.0;
-    int n = 0;
+    SettledRms pooled;
     for (std::size_t i = 0; i < arm_forces.size(); ++i) {
-      const ArmForce& a = arm_forces[i];
-      m.arm_force_per_contact.emplace_back(scenario.arm_forces[i].frame, a.n > 0 ? std::sqrt(a.sq / a.n) : nan);
-      sq += a.sq, n += a.n;
+      m.arm_force_per_contact.emplace_back(scenario.arm_forces[i].frame, arm_forces[i].error.rms());
+      pooled.pool(arm_forces[i].error);
     }
-    m.arm_force_rms_error = n > 0 ? std::sqrt(sq / n) : nan;
+    m.arm_force_rms_error = pooled.rms();
   }
   if (!feet.empty()) {
     m.has_feet = true;
