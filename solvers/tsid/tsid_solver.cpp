@@ -297,7 +297,9 @@ class TsidSolver final : public HierarchySolver {
           const VectorX r = k.vector("cop_y", 2);
           cop_lo_[i].y() = r[0], cop_hi_[i].y() = r[1], use_cop_ = true;
         }
+        k.checkNoUnknownKeys();
       }
+      contacts.checkNoUnknownKeys();  // a name that is no declared contact
     }
     if (mode_ == Distribution::None) return;
     for (int i = 0; i < nc; ++i) {

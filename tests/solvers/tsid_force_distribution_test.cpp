@@ -177,6 +177,10 @@ TEST(TsidForceDistribution, MinTorqueBoundsAreHeld) {
 TEST(TsidForceDistribution, ConfigurationErrors) {
   EXPECT_THROW(make(yaml("magic")), ConfigError);
   EXPECT_THROW(make(yaml("momentum", ", com_task: posture")), ConfigError);
+  // Per-contact options: an unknown contact name or key is named, not ignored.
+  EXPECT_THROW(make(yaml("min-torque", "", "{left_fot: {cop_x: [-0.07, 0.07]}}")), ConfigError);
+  EXPECT_THROW(make(yaml("min-torque", "", "{left_foot: {cop_z: [-0.07, 0.07]}}")), ConfigError);
+  EXPECT_NO_THROW(make(yaml("min-torque", "", "{left_foot: {cop_x: [-0.07, 0.07], cop_y: [-0.03, 0.03]}}")));
 }
 
 // ---- H2(b): point contacts, disabled contacts and wrench set-points --------
