@@ -14,20 +14,20 @@
 # forearm-table normal force - 15 N, from 0.5 s after each arm's first contact), and
 # wrench_estimation_rms_error(_per_contact): the four contact forces estimated together from the
 # six F/T sensors against Bullet's.
-# Duration 3 s: S5 from 1.7 s; later the lowest-level posture (neck, wrists) drifts and the run
-# diverges at 3.2 s (docs/results.md, H2(b), known problem).
+# Duration 20 s, as the paper's Fig. 9: S5 from about 1.6 s on.
 # Run:  build/bin/hierarch sandbox run sandbox/scenarios/h2b_arms_on_table.yaml
 name: h2b_arms_on_table
 controller: h2b_controller.yaml
-duration: 3
+duration: 20
 gravity: true
 ee_frame: r_forearm
 scene:
   - {name: floor, type: plane, normal: [0, 0, 1], offset: 0, friction: 1.0}
   # Table top: level with the bottom of the forearms held level (forearm frames at
-  # (0.1477, +-0.12, 0.6555), cylinder radius 0.022 -> 0.6335); x from 0.11 to 0.195: under the
-  # forearm cylinders only (elbow spheres end at x 0.101, wrists start at x 0.204).
-  - {name: table, type: box, size: [0.085, 0.4, 0.02], pose: [0.1525, 0, 0.6235], friction: 0.8}
+  # (0.137948, +-0.12, 0.636071) with the knees bent, cylinder radius 0.022 -> 0.614071); x from
+  # 0.100 to 0.185: under the forearm cylinders only (elbow spheres end at x 0.091, wrists start
+  # at x 0.194).
+  - {name: table, type: box, size: [0.085, 0.4, 0.02], pose: [0.142748, 0, 0.604071], friction: 0.8}
 feet:
   - {frame: l_sole, size: [0.14, 0.06]}
   - {frame: r_sole, size: [0.14, 0.06]}

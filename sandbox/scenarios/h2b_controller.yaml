@@ -1,6 +1,8 @@
 # Controller of scenario H2(b) (h2b_arms_on_table.yaml; issue #6, Nori et al. §4.2-4.4, the
-# experiment on four non-coplanar contacts): humanoid32 free floating on both feet, the arms held
-# forward (shoulder pitch -0.5, elbow 1.1708: each forearm 0.1 rad above level, 1 cm over a table).
+# experiment on four non-coplanar contacts): humanoid32 free floating on both feet, knees bent
+# (hip 0.3, knee -0.6, ankle -0.3: straight knees are a singularity of the feet's closed chains, see
+# below), the arms held forward (shoulder pitch -0.5, elbow 1.1708: each forearm 0.1 rad above
+# level, 1 cm over a table).
 # Solver tsid with force_distribution momentum (f0 = 0, as H2a): the wrenches of every ENABLED
 # contact solve  A f = Hdot* - [m g; 0]  (Hdot* from the CoM task and the angular momentum) with
 # the least W-norm, and every wrench task on an enabled contact is a set-point of that
@@ -14,8 +16,11 @@ robot:
 control_period: 0.001
 
 initial_state:
-  base_pose: [0, 0, 0.62, 0, 0, 0, 1]     # soles on the ground plane z = 0
-  joints: {r_shoulder_pitch: -0.5, r_elbow: 1.1707963267948966,
+  # Soles flat on the ground plane z = 0 at x = 0.02 (as with straight legs): the knee bend lowers
+  # and moves the pelvis by (-0.009752, 0, -0.019429) m.
+  base_pose: [-0.009752, 0, 0.600571, 0, 0, 0, 1]
+  joints: {l_hip_pitch: 0.3, l_knee: -0.6, l_ankle_pitch: -0.3, r_hip_pitch: 0.3, r_knee: -0.6, r_ankle_pitch: -0.3,
+           r_shoulder_pitch: -0.5, r_elbow: 1.1707963267948966,
            l_shoulder_pitch: -0.5, l_elbow: 1.1707963267948966}
 
 tasks:
@@ -84,5 +89,10 @@ solver:
   levels: [[r_arm_force, l_arm_force, com], [r_arm, l_arm], [posture]]
   rank_tolerance: 1.0e-6
   force_distribution: momentum
-  angular_momentum_gain: 2.0
+  # Hdot*_angular = -K_w L - K_i int L dt. Damping alone (K_w 2, K_i 0, the paper's law) leaves the
+  # zero dynamics unstable: the posture, lowest, cannot hold the robot's mean orientation, which
+  # only the contact moments can change, and the run diverges after 8 s. The integral of L
+  # (Nava et al. 2016) closes that loop; docs/results.md H2(b).
+  angular_momentum_gain: 10
+  angular_momentum_integral_gain: 3
   moment_weight: 1.0e4

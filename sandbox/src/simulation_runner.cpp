@@ -218,7 +218,7 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
   MetricsColumns mc;
   mc.time = log.addColumn("time");
   const int phase_col = log.addColumn("phase");
-  std::vector<int> q_cols, v_cols, tau_cols;
+  std::vector<int> q_cols, v_cols, tau_cols, qdd_cols;
   for (int i = 0; i < model.nq; ++i) {
     std::string name = "q" + std::to_string(i);
     for (const Body& b : model.bodies)
@@ -228,6 +228,8 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
   for (int i = 0; i < model.nv; ++i) v_cols.push_back(log.addColumn("v_" + model.velocity_names[i]));
   for (int k = 0; k < model.numActuated(); ++k)
     tau_cols.push_back(log.addColumn("tau_" + model.velocity_names[model.actuatedOffset() + k]));
+  // The commanded accelerations (the realised ones are the differences of the v_ columns).
+  for (int i = 0; i < model.nv; ++i) qdd_cols.push_back(log.addColumn("qdd_" + model.velocity_names[i]));
   const std::vector<std::string> task_names = configTaskNames(scenario.controller);
   std::vector<int> err_cols;
   for (const std::string& t : task_names) {
@@ -383,6 +385,7 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
     for (int i = 0; i < model.nq; ++i) row[q_cols[i]] = state.q[i];
     for (int i = 0; i < model.nv; ++i) row[v_cols[i]] = state.v[i];
     for (int i = 0; i < model.numActuated(); ++i) row[tau_cols[i]] = cmd.tau[i];
+    for (int i = 0; i < model.nv; ++i) row[qdd_cols[i]] = cmd.qdd[i];
     for (std::size_t c = 0; c < err_cols.size(); ++c)
       if (err_source[c] >= 0) row[err_cols[c]] = cmd.tasks[err_source[c]].error;
     for (const AlphaColumn& a : alpha_cols) row[a.col] = director.alphas().value(a.i, a.j, t);

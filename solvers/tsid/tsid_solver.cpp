@@ -26,7 +26,10 @@
 // Force distribution (planar and, with `momentum`, point contacts). The
 // contact wrenches are fixed before the motion tasks, from a
 // centroidal-momentum-rate reference
-//   Hdot* = [m xdd_c* ; -K_w L],   xdd_c* from the CoM task (`com_task`),
+//   Hdot* = [m xdd_c* ; -K_w L - K_i int L dt],   xdd_c* from the CoM task (`com_task`),
+// (K_w: angular_momentum_gain, default 1; K_i: angular_momentum_integral_gain,
+// default 0: Nava et al. 2016's remedy for the zero dynamics that damping
+// alone leaves unstable, docs/solvers.md),
 // by f = f_p + Z z, where f are the wrenches at each contact's `centre`
 // (local axes), A f + [m g; 0] = Hdot* (A: the 6 x 6n map to the total wrench
 // at the CoM), f_p = W^-1 A^T (A W^-1 A^T)^-1 (Hdot* - [m g; 0]) (W = diag of
@@ -270,6 +273,8 @@ class TsidSolver final : public HierarchySolver {
     else c.failAt("force_distribution", "unknown value '" + mode + "' (none, momentum, min-torque)");
     com_task_name_ = c.get<std::string>("com_task", "");
     angular_gain_ = c.get<double>("angular_momentum_gain", 1.0);
+    angular_integral_gain_ = c.get<double>("angular_momentum_integral_gain", 0.0);
+    if (!(angular_integral_gain_ >= 0.0)) c.failAt("angular_momentum_integral_gain", "must be >= 0");
     moment_weight_ = c.get<double>("moment_weight", 1e4);
     if (!(moment_weight_ > 0.0)) c.failAt("moment_weight", "must be positive");
     mu_ = c.get<double>("friction", 0.0);
@@ -398,6 +403,13 @@ class TsidSolver final : public HierarchySolver {
     const Vector3 com = ctx.data.com;
     hdot_.head<3>() = mass_ * (xdd - gravity_);
     hdot_.tail<3>() = -angular_gain_ * h.tail<3>();
+    if (angular_integral_gain_ > 0.0) {
+      // Integrates L once per control instant; restarts when the time goes back (a new run).
+      if (ctx.time < integral_time_) angular_integral_.setZero();
+      if (ctx.time != integral_time_) angular_integral_ += ctx.dt * h.tail<3>();
+      integral_time_ = ctx.time;
+      hdot_.tail<3>() -= angular_integral_gain_ * angular_integral_;
+    }
     const auto& contacts = layout_.contacts();
     for (std::size_t i = 0; i < contacts.size(); ++i) {
       const int cc = contact_constraint_[i];
@@ -518,6 +530,8 @@ class TsidSolver final : public HierarchySolver {
   MatrixX Aaug_, AW_, gram_;
   VectorX rhs_, lambda_, residual_, winv_eff_;
   Eigen::LDLT<MatrixX> gram_ldlt_;
+  double angular_integral_gain_ = 0.0, integral_time_ = -kInf;
+  Vector3 angular_integral_ = Vector3::Zero();  // the integral of L since the first solve, N m s
   double angular_gain_ = 1.0, moment_weight_ = 1e4, mu_ = 0.0, min_normal_ = 0.0, max_mx_ = 0.0, mass_ = 0.0;
   bool use_cop_ = false;
   Vector3 gravity_ = Vector3::Zero();

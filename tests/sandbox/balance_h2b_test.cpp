@@ -3,7 +3,9 @@
 // forearm's point contact when Bullet reports it on the table and regulates
 // its normal force to 15 N through the TSID momentum distribution's set-points,
 // while the feet keep the balance. The four contact forces are estimated
-// together from the six F/T sensors and compared with Bullet's.
+// together from the six F/T sensors and compared with Bullet's. The full 20 s
+// of the paper's Fig. 9: the posture stays bounded (it diverged at 3.2 s with
+// straight knees and the angular momentum only damped, docs/results.md).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -39,7 +41,15 @@ TEST(BalanceH2b, ArmsRegulateTheirForceOnTheTableWhileTheFeetBalance) {
   EXPECT_TRUE(s5) << "never reached S5";
   EXPECT_FALSE(m.fell);
   EXPECT_GE(m.min_cop_margin, -1e-9);  // Bullet's CoPs never outside a sole
-  EXPECT_LE(m.max_foot_slip, 1e-3);
+  EXPECT_LE(m.max_foot_slip, H2B_SLIP_BOUND);
+  EXPECT_LT(m.max_abs_joint_velocity, H2B_JOINT_VELOCITY_BOUND);
+  bool posture_seen = false;
+  for (const auto& [task, error] : m.phases.back().steady_state_error)
+    if (task == "posture") {
+      posture_seen = true;
+      EXPECT_LT(error, H2B_POSTURE_BOUND);
+    }
+  EXPECT_TRUE(posture_seen);
   EXPECT_LT(m.com_rms_error, H2B_COM_RMS_BOUND);
   ASSERT_TRUE(m.has_arm_forces);
   EXPECT_LT(m.arm_force_rms_error, H2B_ARM_FORCE_BOUND);

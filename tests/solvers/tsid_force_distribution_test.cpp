@@ -100,6 +100,37 @@ TEST(TsidForceDistribution, MomentumRateIsMetExactly) {
   }
 }
 
+// With angular_momentum_integral_gain K_i the angular part of the reference is
+// -K_w L - K_i sum(dt L) over the control instants so far (Nava et al. 2016):
+// at one state solved at t = 0, dt, 2 dt the integral is 1, 2, 3 dt L; a solve
+// at the same instant does not integrate again, and time going back (a new
+// run) restarts it.
+TEST(TsidForceDistribution, AngularMomentumIntegralAccumulatesOncePerInstant) {
+  auto c = make(yaml("momentum", ", angular_momentum_integral_gain: 7"));
+  std::mt19937 gen(3);
+  const RobotState s = randomState(*c, gen, 0.2);
+  const double mass = c->model().totalMass(), dt = c->controlPeriod();
+  Data data(c->model());
+  computeControlQuantities(c->model(), data, s);
+  const Vector3 L = centroidalMomentum(c->model(), data, s.q, s.v).tail<3>();
+  ASSERT_GT(L.norm(), 1e-3);
+  auto check = [&](double t, double instants) {
+    const Command& cmd = c->update(s, t);
+    ASSERT_EQ(cmd.status, SolveStatus::Optimal) << cmd.message;
+    const auto& com = static_cast<const MotionTask&>(c->task("com"));
+    Vector6 target;
+    target << mass * (com.vector() + com.drift() - c->model().gravity), -2.0 * L - 7.0 * instants * dt * L;
+    const Vector6 total = totalWrench(*c, s, cmd.wrenches).total;
+    EXPECT_LT((total - target).norm(), 1e-9 * (1.0 + target.norm())) << "t = " << t;
+  };
+  check(0.0, 1);
+  check(dt, 2);
+  check(dt, 2);  // the same instant again
+  check(2 * dt, 3);
+  check(0.0, 1);  // a new run
+  EXPECT_THROW(make(yaml("momentum", ", angular_momentum_integral_gain: -1")), ConfigError);
+}
+
 // At rest with the CoM target at the CoM and the centres on a line through
 // the CoM's ground projection, moment-free wrenches exist: the CoPs sit at the
 // centres (to O(1/moment_weight)).
