@@ -29,9 +29,10 @@ ForceTaskFeedback::ForceTaskFeedback(const Scenario& scenario, Controller& contr
     c.object = world.objectIndex(spec.object);
     if (c.object < 0)
       spec.node.failAt("object", "unknown scene object '" + spec.object + "'" + closestNameSuffix(spec.object, objects));
-    if (controller.task(index).measurementSize() != 1)
+    c.wrench = controller.task(index).isWrenchTask();
+    if (!c.wrench && controller.task(index).measurementSize() != 1)
       spec.node.failAt("task", "task '" + spec.task + "' (type " + controller.task(index).type() +
-                                   ") takes no force measurement; use a task of type force");
+                                   ") takes no force measurement; use a task of type force or wrench");
     c.settle = spec.settle;
     // First-order low-pass y += a (x - y), a = dt / (tau + dt): Bullet's contact
     // impulses jump by tens of N for single steps when contact points change.
@@ -65,7 +66,7 @@ bool ForceTaskFeedback::feeds(const std::string& task) const {
 void ForceTaskFeedback::feed() {
   for (Channel& c : channels_) {
     const int index = controller_.taskIndex(c.task);
-    if (index >= 0) controller_.task(index).setMeasurement(c.measured);
+    if (index >= 0 && !c.wrench) controller_.task(index).setMeasurement(c.measured);
     c.fed = c.measured[0];
   }
 }
@@ -80,12 +81,22 @@ void ForceTaskFeedback::record(double t, double* row) {
     c.present = present;
     // The reference of this period without Task::target() (which allocates):
     // the force task's error is F_ref - (the measurement fed before the update).
-    const double ref = present ? c.fed + controller_.task(index).error()[0] : nan;
+    double ref = nan;
+    if (present && c.wrench) {
+      const VectorX& b = controller_.task(index).vector();
+      ref = b.head(std::min<Eigen::Index>(3, b.size())).norm();
+    } else if (present) {
+      ref = c.fed + controller_.task(index).error()[0];
+    }
     int state = 0;
     const bool counted =
         c.states.empty() || std::find(c.states.begin(), c.states.end(), director_.currentState()) != c.states.end();
+    if (counted && !c.in_states) c.entered_states = t;
+    c.in_states = counted;
     if (present && counted) {
-      if (director_.isGhc()) {
+      if (c.wrench) {
+        state = t < c.entered_states + c.settle ? 1 : 2;
+      } else if (director_.isGhc()) {
         const PriorityMirror& a = director_.alphas();
         if (a.target(index, index) == 0.0 && a.value(index, index, t) == 0.0)
           state = t < a.lastChange(index) + c.settle ? 1 : 2;

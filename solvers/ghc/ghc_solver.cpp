@@ -59,6 +59,8 @@ class GhcSolver final : public HierarchySolver {
     regularization_ = setup.config.get<double>("regularization", 1e-6);
     if (!(regularization_ > 0.0))
       setup.config.failAt("regularization", "must be positive (it keeps the QP strictly convex)");
+    wrench_regularization_ = setup.config.get<double>("wrench_regularization", regularization_);
+    if (!(wrench_regularization_ > 0.0)) setup.config.failAt("wrench_regularization", "must be positive");
     epsilon_ = setup.config.get<double>("epsilon", 1e-9);
     if (!(epsilon_ > 0.0)) setup.config.failAt("epsilon", "must be positive");
     setup.config.has("levels");
@@ -155,6 +157,7 @@ class GhcSolver final : public HierarchySolver {
     H.setZero();
     g.setZero();
     H.diagonal().setConstant(2.0 * regularization_);
+    H.diagonal().tail(nw_).setConstant(2.0 * wrench_regularization_);
     for (int k = 0; k < nt_; ++k) {
       const Task& t = *tasks[k];
       if (motion_[k] >= 0) {
@@ -313,7 +316,7 @@ class GhcSolver final : public HierarchySolver {
   ConfigNode config_;
   int nv_, na_, nw_, nx_;
   int nt_ = 0, nm_ = 0, n_eq_ = 0, n_in_ = 0, max_wrench_rows_ = 0;
-  double regularization_ = 1e-6, epsilon_ = 1e-9;
+  double regularization_ = 1e-6, wrench_regularization_ = 1e-6, epsilon_ = 1e-9;
   Eigen::MatrixXd config_alpha_;
   bool first_configure_ = true, configured_ = false;
   std::vector<int> motion_;  // task -> motion index (its qdd' block), -1 for wrench tasks

@@ -9,6 +9,7 @@
 #include <Eigen/SVD>
 #include <iostream>
 #include <random>
+#include <sstream>
 
 #include "hierarch/model.hpp"
 #include "hierarch/problem/controller.hpp"
@@ -365,6 +366,61 @@ TEST_P(GhcProperties, OptimumEqualsADenseReferenceSolvedByIpopt) {
     ref.tail(nr) = res.x.tail(nr);
     EXPECT_LT((x - ref).cwiseAbs().maxCoeff(), 1e-6 * (1.0 + ref.cwiseAbs().maxCoeff())) << "seed " << s;
   }
+}
+
+// humanoid32 standing at rest, every task at its target (CoM, both hands'
+// positions and orientations, posture hold): q'' = 0 with the feet carrying
+// the weight solves every task exactly. With the contact wrenches regularised
+// like the accelerations (w_r = 1e-6 on both), the optimum trades a fall for
+// smaller normal forces through the tasks' free directions (each costs only
+// w_r); wrench_regularization 1e-12 removes that (docs/solvers.md, ghc).
+std::unique_ptr<Controller> standingHumanoid(const std::string& wrench_regularization) {
+  std::ostringstream y;
+  y << "robot: {urdf: " << test::projectModel("humanoid32") << ", base: floating}\n"
+    << "control_period: 0.001\n"
+    << "initial_state: {base_pose: [0, 0, 0.62, 0, 0, 0, 1], joints: {r_shoulder_pitch: -0.3, r_elbow: 1.0,"
+    << " l_shoulder_pitch: -0.3, l_elbow: 1.0}}\n"
+    << "tasks:\n"
+    << "  - {name: com, type: com, horizontal: true, kp: 40, kd: 13}\n"
+    << "  - {name: rh, type: cartesian, frame: r_hand, mode: position, kp: 100, kd: 20}\n"
+    << "  - {name: lh, type: cartesian, frame: l_hand, mode: position, kp: 100, kd: 20}\n"
+    << "  - {name: rh_ori, type: cartesian, frame: r_hand, mode: orientation, kp: 100, kd: 20}\n"
+    << "  - {name: posture, type: posture, target: hold, kp: 20, kd: 9}\n"
+    << "constraints:\n"
+    << "  - {name: dynamics, type: equation-of-motion}\n"
+    << "  - {name: left_foot, type: contact, frame: l_sole, contact_type: planar}\n"
+    << "  - {name: right_foot, type: contact, frame: r_sole, contact_type: planar}\n"
+    << "  - {name: left_friction, type: friction-cone, contact: left_foot, mu: 0.6, facets: 4}\n"
+    << "  - {name: right_friction, type: friction-cone, contact: right_foot, mu: 0.6, facets: 4}\n"
+    << "solver: {type: ghc, levels: [[com], [rh, lh], [rh_ori], [posture]], regularization: 1.0e-6"
+    << wrench_regularization << "}\n";
+  return Controller::fromConfig(ConfigNode::loadString(y.str(), "standing.yaml"));
+}
+
+TEST(GhcFloatingBase, SmallWrenchRegularizationKeepsAStandingRobotAtRest) {
+  for (const bool small : {false, true}) {
+    auto c = standingHumanoid(small ? ", wrench_regularization: 1.0e-12" : "");
+    const Command& cmd = c->update(c->initialState(), 0.0);
+    ASSERT_EQ(cmd.status, SolveStatus::Optimal) << cmd.message;
+    double fz = 0.0;
+    for (const ContactVariable& cv : c->layout().contacts()) fz += cmd.wrenches[cv.offset - c->layout().wrenchOffset() + 2];
+    const double weight = c->model().totalMass() * c->model().gravity.norm();
+    double worst_hand = 0.0;  // the realised hand residual |J qdd - b|
+    for (const char* hand : {"rh", "lh"}) {
+      const Task& t = c->task(hand);
+      worst_hand = std::max(worst_hand, (t.matrix().leftCols(c->model().nv) * cmd.qdd - t.vector()).norm());
+    }
+    if (small) {
+      EXPECT_LT(cmd.qdd.cwiseAbs().maxCoeff(), 1e-3);
+      EXPECT_NEAR(fz, weight, 1e-3 * weight);
+      EXPECT_LT(worst_hand, 1e-3);
+    } else {  // the fall the default buys (measured: |qdd| 70 rad/s^2, 89 % of the weight, hands 29 m/s^2)
+      EXPECT_GT(cmd.qdd.cwiseAbs().maxCoeff(), 10.0);
+      EXPECT_LT(fz, 0.95 * weight);
+      EXPECT_GT(worst_hand, 1.0);
+    }
+  }
+  EXPECT_THROW(standingHumanoid(", wrench_regularization: 0"), ConfigError);
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, GhcProperties, ::testing::Values(kKuka, kHumanoid),

@@ -14,6 +14,11 @@
 //   * steady (state 2): engaged and past settling; 0 otherwise, and 0 outside
 //     the entry's `states` (e.g. only in the contact state, not while the
 //     force task is being lowered and deleted on release).
+// A `wrench` task (a contact's force set-point, e.g. a hand's point contact
+// switched on by the state machine) is scored the same way but fed nothing:
+// F_ref is the norm of the force rows of its reference (its b), and its
+// settling periods are the first `settle` s of each stay in the entry's
+// `states` (a wrench task has no alpha of its own).
 // Metrics: force_rms_error = rms of F - F_ref over the steady periods of every
 // task, force_peak_error_after_transition = max |F - F_ref| over the settling
 // periods (the transient a rearrangement leaves).
@@ -61,6 +66,9 @@ class ForceTaskFeedback {
     double fed = 0.0;  ///< the measurement given to the task before the last update
     double added_at = 0.0;
     bool present = false;
+    bool wrench = false;         ///< a wrench task: scored, not fed
+    bool in_states = false;      ///< in one of `states` at the last record
+    double entered_states = 0.0; ///< when the current stay in `states` began
   };
   Controller& controller_;
   const SimulationWorld& world_;
