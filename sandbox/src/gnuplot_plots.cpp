@@ -140,12 +140,13 @@ PlotResult drawPlots(const PlotRequest& r) {
   // 6c. Force tasks: alphas of their pairs, measured force against its reference.
   if (!r.task_forces.empty()) {
     output("force_tasks.png");
-    gp << "set multiplot layout 2,1 title 'force tasks'\nset title 'alphas of the force tasks that change'\n"
+    gp << "set multiplot layout 2,1 title 'force tasks'\nset title '" << r.force_alphas_title << "'\n"
        << "set xlabel ''\nset ylabel 'alpha'\nset yrange [-0.05:1.05]\n";
     if (!r.force_alphas.empty())
       gp << "plot " << series(data, log, r.force_alphas) << "\n";
     else
-      gp << "set label 1 'no alphas (not a GHC solver)' at graph 0.5,0.5 center\nplot NaN notitle\nunset label 1\n";
+      gp << "set label 1 '" << (r.ghc ? "no alpha changes" : "no alphas (not a GHC solver)")
+         << "' at graph 0.5,0.5 center\nplot NaN notitle\nunset label 1\n";
     gp << "unset yrange\nset title 'measured force (low-passed) and reference'\nset ylabel 'N'\nset xlabel 'time (s)'\nplot "
        << series(data, log, r.task_forces);
     for (const int c : r.task_force_references)

@@ -537,12 +537,19 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
     plot.title = scenario.name + " (" + m.solver + ")";
     plot.log = &log;
     plot.task_errors = err_cols;
+    plot.ghc = director.isGhc();
+    std::vector<int> varying_existence;
     for (const AlphaColumn& a : alpha_cols) {
       if (a.i != a.j) plot.alphas.push_back(a.col);
       bool varies = false;
       for (int r = 1; r < log.numRows() && !varies; ++r) varies = log.at(r, a.col) != log.at(0, a.col);
       if (varies && (force_tasks.feeds(controller->task(a.i).name()) || force_tasks.feeds(controller->task(a.j).name())))
         plot.force_alphas.push_back(a.col);
+      if (varies && a.i == a.j) varying_existence.push_back(a.col);
+    }
+    if (plot.force_alphas.empty() && !varying_existence.empty()) {
+      plot.force_alphas = varying_existence;
+      plot.force_alphas_title = "alpha_ii that change (tasks inserted and deleted)";
     }
     plot.task_forces = force_tasks.forceColumns();
     plot.task_force_references = force_tasks.referenceColumns();

@@ -24,8 +24,12 @@ struct PlotRequest {
   int estimated_force = -1, bullet_force = -1;  ///< first of 3 columns (world x, y, z), -1: none
   double force_reference = 0.0;
   int jerk_integral = -1;
-  // Force tasks: measured force and reference per task, the alphas of their pairs.
+  // Force tasks: measured force and reference per task, the alphas of their
+  // pairs that change (wrench tasks have none: then the alpha_ii that change,
+  // the tasks inserted and deleted around the contacts), and the panel's title.
   std::vector<int> task_forces, task_force_references, force_alphas;
+  std::string force_alphas_title = "alphas of the force tasks that change";
+  bool ghc = false;  ///< whether the run has alphas at all
   // Balancing: CoM (y) against its reference, |tau|, per foot CoP y and M_x.
   int com_y = -1, com_ref_y = -1, tau_norm = -1;
   std::vector<int> cop_y, moment_x;
