@@ -57,4 +57,25 @@ TEST(IcubTablePushH1, FastRearrangementPushesWithThirtyNewtonsAndStands) {
   expectPushesAndStands("h1_table_push_t003");
 }
 
+// The same under the dynamic ghc (icub/h1_table_push_ghc_t008.yaml: the palm's
+// point contact and 30 N wrench set-point, the position task deleted over
+// 0.08 s), 2.6 s: reaching and 0.97 s of the right palm's contact. Measured over
+// these 2.6 s: force rms 0.52 N (0.67 s steady), peak 12.5 N, slip 0.07 mm,
+// CoM rms 7.1 mm (its ramp forward dominates); over 11 s: docs/results.md.
+TEST(IcubTablePushH1, DynamicGhcPushesThroughTheContactSetPointAndStands) {
+  SKIP_WITHOUT_ICUB();
+  const RunResult r = run("h1_table_push_ghc_t008", 2.6);
+  const auto& m = r.metrics;
+  EXPECT_EQ(r.failed_steps, 0) << r.first_failure;
+  EXPECT_TRUE(entered(r, "rh_contact"));
+  EXPECT_FALSE(m.fell);
+  EXPECT_LT(m.max_foot_slip, 1e-3);
+  EXPECT_LT(m.com_rms_error, 1.2e-2);
+  ASSERT_TRUE(m.has_force_tasks);
+  EXPECT_GE(m.force_steady_time, 0.5);
+  EXPECT_LT(m.force_rms_error, 1.5);
+  EXPECT_GT(m.force_peak_error_after_transition, 2.0);
+  EXPECT_LT(m.force_peak_error_after_transition, 25.0);
+}
+
 }  // namespace
