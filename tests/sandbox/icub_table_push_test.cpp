@@ -15,6 +15,7 @@
 
 #include "hierarch/sandbox/simulation_runner.hpp"
 #include "support/scenario_run.hpp"
+#include "support/table_push_expectations.hpp"
 #include "support/test_models.hpp"
 
 namespace {
@@ -25,18 +26,13 @@ RunResult run(const std::string& scenario, double duration) {
   return hierarch::test::runShippedScenario("icub/" + scenario, duration);
 }
 
-bool entered(const RunResult& r, const std::string& state) {
-  return std::any_of(r.events.begin(), r.events.end(),
-                     [&](const auto& e) { return e.text == "state '" + state + "'"; });
-}
-
 void expectPushesAndStands(const std::string& scenario) {
   const RunResult r = run(scenario, ICUB_H1_SECONDS);
   const auto& m = r.metrics;
   EXPECT_EQ(r.failed_steps, 0) << scenario << ": " << r.first_failure;
-  EXPECT_TRUE(entered(r, "rh_contact")) << scenario;
-  EXPECT_TRUE(entered(r, "rh_release")) << scenario;
-  EXPECT_TRUE(entered(r, "lh_contact")) << scenario;
+  EXPECT_TRUE(hierarch::test::enteredState(r, "rh_contact")) << scenario;
+  EXPECT_TRUE(hierarch::test::enteredState(r, "rh_release")) << scenario;
+  EXPECT_TRUE(hierarch::test::enteredState(r, "lh_contact")) << scenario;
   EXPECT_FALSE(m.fell) << scenario;
   EXPECT_LT(m.max_foot_slip, 2e-3) << scenario;     // measured 0.4 mm
   EXPECT_LT(m.com_rms_error, 8e-3) << scenario;     // measured 3.8-3.9 mm (the CoM is moved 3 cm forward first)
@@ -64,18 +60,7 @@ TEST(IcubTablePushH1, FastRearrangementPushesWithThirtyNewtonsAndStands) {
 // CoM rms 7.1 mm (its ramp forward dominates); over 11 s: docs/results.md.
 TEST(IcubTablePushH1, DynamicGhcPushesThroughTheContactSetPointAndStands) {
   SKIP_WITHOUT_ICUB();
-  const RunResult r = run("h1_table_push_ghc_t008", 2.6);
-  const auto& m = r.metrics;
-  EXPECT_EQ(r.failed_steps, 0) << r.first_failure;
-  EXPECT_TRUE(entered(r, "rh_contact"));
-  EXPECT_FALSE(m.fell);
-  EXPECT_LT(m.max_foot_slip, 1e-3);
-  EXPECT_LT(m.com_rms_error, 1.2e-2);
-  ASSERT_TRUE(m.has_force_tasks);
-  EXPECT_GE(m.force_steady_time, 0.5);
-  EXPECT_LT(m.force_rms_error, 1.5);
-  EXPECT_GT(m.force_peak_error_after_transition, 2.0);
-  EXPECT_LT(m.force_peak_error_after_transition, 25.0);
+  hierarch::test::expectPushThroughSetPoint(run("h1_table_push_ghc_t008", 2.6), {1.2e-2, 1.5, 25.0});
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 
 #include "hierarch/sandbox/simulation_runner.hpp"
 #include "support/scenario_run.hpp"
+#include "support/table_push_expectations.hpp"
 
 namespace {
 
@@ -23,18 +24,13 @@ using hierarch::sandbox::RunResult;
 
 RunResult run(const std::string& scenario, double duration) { return hierarch::test::runShippedScenario(scenario, duration); }
 
-bool entered(const RunResult& r, const std::string& state) {
-  return std::any_of(r.events.begin(), r.events.end(),
-                     [&](const auto& e) { return e.text == "state '" + state + "'"; });
-}
-
 void expectPushesAndStands(const std::string& scenario) {
   const RunResult r = run(scenario, 8.4);
   const auto& m = r.metrics;
   EXPECT_EQ(r.failed_steps, 0) << r.first_failure;
-  EXPECT_TRUE(entered(r, "rh_contact"));
-  EXPECT_TRUE(entered(r, "rh_release"));
-  EXPECT_TRUE(entered(r, "lh_contact"));
+  EXPECT_TRUE(hierarch::test::enteredState(r, "rh_contact"));
+  EXPECT_TRUE(hierarch::test::enteredState(r, "rh_release"));
+  EXPECT_TRUE(hierarch::test::enteredState(r, "lh_contact"));
   EXPECT_FALSE(m.fell);
   EXPECT_LT(m.max_foot_slip, 2e-3);       // measured 0.4 mm
   EXPECT_LT(m.com_rms_error, 6e-3);       // measured 3.1 mm (the CoM is moved 1 cm forward first)
@@ -56,18 +52,7 @@ TEST(TablePushH1, FastRearrangementPushesWithThirtyNewtonsAndStands) { expectPus
 // steady), peak 7.1 N in the first 0.3 s, slip 0.12 mm, CoM rms 6.2 mm (its
 // 1 cm ramp forward dominates); over the full 11 s: docs/results.md (H1).
 TEST(TablePushH1, DynamicGhcPushesThroughTheContactSetPointAndStands) {
-  const RunResult r = run("h1_table_push_ghc_t008", 2.6);
-  const auto& m = r.metrics;
-  EXPECT_EQ(r.failed_steps, 0) << r.first_failure;
-  EXPECT_TRUE(entered(r, "rh_contact"));
-  EXPECT_FALSE(m.fell);
-  EXPECT_LT(m.max_foot_slip, 1e-3);
-  EXPECT_LT(m.com_rms_error, 1e-2);
-  ASSERT_TRUE(m.has_force_tasks);
-  EXPECT_GE(m.force_steady_time, 0.5);
-  EXPECT_LT(m.force_rms_error, 1.0);
-  EXPECT_GT(m.force_peak_error_after_transition, 2.0);   // the ramp's lag is seen ...
-  EXPECT_LT(m.force_peak_error_after_transition, 20.0);  // ... and bounded
+  hierarch::test::expectPushThroughSetPoint(run("h1_table_push_ghc_t008", 2.6), {1e-2, 1.0, 20.0});
 }
 
 }  // namespace
