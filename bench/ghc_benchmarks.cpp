@@ -6,7 +6,8 @@
 // GHC/humanoid32/N (floating base on two planar foot contacts), N = 0..6; the
 // number of tasks is N + 1. The time is one Controller::update (kinematics,
 // task and constraint rows, projectors, QP). Also GhcQuasiStatic/h1_table_push:
-// scenario H1's controller. Run:
+// scenario H1's controller, and Ghc/h1_table_push: H1 under the dynamic ghc
+// (h1_ghc_controller.yaml) with the right palm's contact on. Run:
 //   build/bin/hierarch-ghc-bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -118,6 +119,32 @@ void BM_GhcQuasiStaticTablePush(benchmark::State& state) {
   state.counters["failures"] = static_cast<double>(failures);
 }
 BENCHMARK(BM_GhcQuasiStaticTablePush)->Name("GhcQuasiStatic/h1_table_push")->Unit(benchmark::kMillisecond);
+
+// H1 under the dynamic ghc (docs/results.md): 7 motion tasks (CoM, hands'
+// positions and orientations, head, posture), the palms' wrench set-points,
+// as in the right palm's contact: its point contact enabled, its position task
+// deleted, its set-point at 30 N.
+void BM_GhcTablePush(benchmark::State& state) {
+  auto c = Controller::fromFile(std::string(HIERARCH_MODELS_DIR) + "/../scenarios/h1_ghc_controller.yaml");
+  RobotState s = c->initialState();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-0.02, 0.02);
+  for (int k = 7; k < c->model().nq; ++k) s.q[k] += u(rng);
+  c->setConstraintEnabled("rh_contact", true);
+  const int position = c->taskIndex("rh_pos");
+  c->solver().setPriority(position, position, 1.0);
+  c->task("rh_push").setTarget(Vector3(0.0, 0.0, 30.0));
+  c->update(s, 0.0);
+  std::size_t failures = 0;
+  for (auto _ : state) {
+    const Command& cmd = c->update(s, 0.0);
+    if (cmd.status != SolveStatus::Optimal) ++failures;
+    benchmark::DoNotOptimize(cmd.tau.data());
+  }
+  state.counters["tasks"] = c->numTasks();
+  state.counters["failures"] = static_cast<double>(failures);
+}
+BENCHMARK(BM_GhcTablePush)->Name("Ghc/h1_table_push")->Unit(benchmark::kMillisecond);
 
 int registerAll() {
   for (const Setup& s : kSetups) {
