@@ -28,7 +28,8 @@
 // qdd = M^-1 (S^T tau + J_c^T w_c - h(q, v)), so that x satisfies the equation-of-motion rows exactly.
 //
 // YAML (solver node): type: ghc-quasistatic, levels, alpha, regularization
-// (default 1e-6), epsilon (default 1e-9): as for `ghc`.
+// (default 1e-6), wrench_regularization (the contact wrenches' part of w_r,
+// default: regularization), epsilon (default 1e-9): as for `ghc`.
 #include <Eigen/Cholesky>
 #include <cmath>
 #include <string>
@@ -57,6 +58,8 @@ class GhcQuasiStaticSolver final : public HierarchySolver {
         make_qp_(setup.make_qp) {
     regularization_ = setup.config.get<double>("regularization", 1e-6);
     if (!(regularization_ > 0.0)) setup.config.failAt("regularization", "must be positive");
+    wrench_regularization_ = setup.config.get<double>("wrench_regularization", regularization_);
+    if (!(wrench_regularization_ > 0.0)) setup.config.failAt("wrench_regularization", "must be positive");
     epsilon_ = setup.config.get<double>("epsilon", 1e-9);
     if (!(epsilon_ > 0.0)) setup.config.failAt("epsilon", "must be positive");
     setup.config.has("levels");
@@ -142,6 +145,7 @@ class GhcQuasiStaticSolver final : public HierarchySolver {
     // --- Objective ---------------------------------------------------------------
     problem_.H.setZero();
     problem_.H.diagonal().setConstant(2.0 * regularization_);
+    problem_.H.diagonal().tail(nw_).setConstant(2.0 * wrench_regularization_);
     problem_.H.diagonal().head(nr_).array() += 2.0;
     problem_.g.setZero();
     problem_.g.head(nr_) = -2.0 * target_.head(nr_);
@@ -234,7 +238,7 @@ class GhcQuasiStaticSolver final : public HierarchySolver {
   std::vector<ContactVariable> contacts_;
   std::vector<int> unactuated_;
   int nt_ = 0, nr_ = 0, nz_ = 0, n_eq_ = 0, n_rows_ = 0;
-  double regularization_ = 1e-6, epsilon_ = 1e-9;
+  double regularization_ = 1e-6, wrench_regularization_ = 1e-6, epsilon_ = 1e-9;
   Eigen::MatrixXd config_alpha_;
   bool first_configure_ = true, configured_ = false;
   std::vector<int> offset_;  // task -> first row of its wrench in z, -1 for wrench tasks

@@ -183,5 +183,44 @@ TEST(GhcQuasiStatic, HumanoidRootIsInStaticEquilibriumWithinBounds) {
   }
 }
 
+// wrench_regularization weighs the contact wrenches apart from the task
+// wrenches. A CoM task's wrench acts on the root, so the feet must carry it:
+// the total horizontal contact force is the CoM task's wrench. With light
+// contact regularisation it is the task's w* = Kp e (at rest) to 1e-4; with
+// heavy regularisation the QP trades the task's objective for smaller contact
+// wrenches and the push shrinks.
+TEST(GhcQuasiStatic, WrenchRegularizationWeighsTheContactWrenches) {
+  auto yaml = [](const std::string& extra) {
+    return "robot: {urdf: " + test::projectModel("humanoid32") + ", base: floating}\n"
+           "initial_state: {base_pose: [0, 0, 0.62, 0, 0, 0, 1]}\n"
+           "tasks:\n"
+           "  - {name: com, type: com, horizontal: true, kp: 2000, kd: 200, target: [0.03, 0.01]}\n"
+           "  - {name: posture, type: posture, kp: 30, kd: 5}\n"
+           "constraints:\n"
+           "  - {name: dynamics, type: equation-of-motion}\n"
+           "  - {name: left_foot, type: contact, frame: l_sole, contact_type: planar}\n"
+           "  - {name: right_foot, type: contact, frame: r_sole, contact_type: planar}\n"
+           "solver: {type: ghc-quasistatic, levels: [[com], [posture]], regularization: 1.0e-6" + extra + "}\n";
+  };
+  struct Push {
+    Eigen::Vector2d contacts, desired;
+  };
+  auto push = [&](const std::string& extra) {
+    auto c = build(yaml(extra));
+    const Command& cmd = c->update(c->initialState(), 0.0);
+    EXPECT_EQ(cmd.status, SolveStatus::Optimal) << cmd.message;
+    Push p;  // feet flat and aligned with the world: local force axes are world axes
+    p.contacts = cmd.wrenches.segment<2>(0) + cmd.wrenches.segment<2>(6);
+    p.desired = 2000.0 * c->task("com").error().head<2>();
+    return p;
+  };
+  const Push light = push(", wrench_regularization: 1.0e-9");
+  const Push heavy = push(", wrench_regularization: 1.0");
+  ASSERT_GT(light.desired.norm(), 10.0);
+  EXPECT_LT((light.contacts - light.desired).norm(), 1e-4 * light.desired.norm());
+  EXPECT_LT(heavy.contacts.norm(), 0.8 * heavy.desired.norm());
+  EXPECT_THROW(build(yaml(", wrench_regularization: -1")), ConfigError);
+}
+
 }  // namespace
 }  // namespace hierarch
