@@ -123,6 +123,15 @@ target_compile_definitions(balance_scenarios_test PRIVATE COM_RMS_BOUND=1e-3   #
 target_compile_definitions(icub_balance_test PRIVATE ICUB_H2A_SECONDS=4.0 ICUB_H3_SECONDS=2.5
                                                      ICUB_COM_RMS_BOUND=1e-3 ICUB_H3_COM_RMS_BOUND=2e-3
                                                      ICUB_SLIP_BOUND=4e-3 ICUB_TORQUE_RATIO=0.85)
+# iCub H2(b): 15 s of the scenario's 20 (the 20 s took 14-16 s wall on the shared 2-core machine,
+# 15 s take 8-12 s; the posture has settled from 5 s on). Measured over these 15 s: S3 at 1.377 s,
+# S5 at 1.645 s; arm force rms 0.069 / 0.094 N (r / l, pooled 0.083), CoM rms 2.1e-4 m, foot slip
+# 0.24 mm, posture error at the end 0.26 rad, max |qdot| 1.14 rad/s, estimation rms 0.0010 /
+# 0.0017 N (l / r sole), 0.008 / 0.020 N (r / l forearm taxel), pooled 0.011 N; Bullet's CoPs
+# >= 3.05 cm inside the soles after the first step. (20 s: docs/results.md, H2(b) on iCub.)
+target_compile_definitions(icub_balance_test PRIVATE ICUB_H2B_SECONDS=15.0 ICUB_H2B_COM_RMS_BOUND=6e-4
+  ICUB_H2B_ARM_FORCE_BOUND=0.3 ICUB_H2B_FOOT_ESTIMATION_BOUND=0.01 ICUB_H2B_ARM_ESTIMATION_BOUND=0.06
+  ICUB_H2B_SLIP_BOUND=1.5e-3 ICUB_H2B_POSTURE_BOUND=0.5 ICUB_H2B_JOINT_VELOCITY_BOUND=2.5)
 # H2(b) bounds, measured in docs/results.md (H2(b)) over the test's duration.
 # Measured over the full 20 s: arm force rms 0.43 / 0.33 N (r / l), CoM rms 3.0e-4 m, foot slip
 # 1.37 mm (a creep of about 0.07 mm/s), posture error 0.24 rad at the end, max |qdot| 1.45 rad/s,
