@@ -95,19 +95,17 @@ void BM_Ghc(benchmark::State& state, const Setup* setup) {
   state.counters["failures"] = static_cast<double>(failures);
 }
 
-// Scenario H1's controller (docs/results.md): the quasi-static GHC on the
-// humanoid standing on two feet with 11 tasks (CoM, hands' positions, forces
-// and orientations, head, posture, two sole-moment wrench tasks), the force
-// tasks inserted and raised above the position tasks as in contact.
-void BM_GhcQuasiStaticTablePush(benchmark::State& state) {
-  auto c = Controller::fromFile(std::string(HIERARCH_MODELS_DIR) + "/../scenarios/h1_controller.yaml");
+// One of scenario H1's controllers, its joints perturbed by +-0.02 rad (seed
+// 7), `prepare` setting it up as in the right hand's contact: the time of one
+// Controller::update.
+template <typename Prepare>
+void timeTablePushController(benchmark::State& state, const std::string& file, Prepare prepare) {
+  auto c = Controller::fromFile(std::string(HIERARCH_MODELS_DIR) + "/../scenarios/" + file);
   RobotState s = c->initialState();
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-0.02, 0.02);
   for (int k = 7; k < c->model().nq; ++k) s.q[k] += u(rng);
-  const int force = c->taskIndex("rh_force"), position = c->taskIndex("rh_pos");
-  c->solver().setPriority(force, position, 0.0);
-  c->task(force).setMeasurement(VectorX::Constant(1, 25.0));
+  prepare(*c);
   c->update(s, 0.0);
   std::size_t failures = 0;
   for (auto _ : state) {
@@ -118,6 +116,17 @@ void BM_GhcQuasiStaticTablePush(benchmark::State& state) {
   state.counters["tasks"] = c->numTasks();
   state.counters["failures"] = static_cast<double>(failures);
 }
+
+// Scenario H1's controller (docs/results.md): the quasi-static GHC on the
+// humanoid standing on two feet with 11 tasks (CoM, hands' positions, forces
+// and orientations, head, posture, two sole-moment wrench tasks), the force
+// tasks inserted and raised above the position tasks as in contact.
+void BM_GhcQuasiStaticTablePush(benchmark::State& state) {
+  timeTablePushController(state, "h1_controller.yaml", [](Controller& c) {
+    c.solver().setPriority(c.taskIndex("rh_force"), c.taskIndex("rh_pos"), 0.0);
+    c.task("rh_force").setMeasurement(VectorX::Constant(1, 25.0));
+  });
+}
 BENCHMARK(BM_GhcQuasiStaticTablePush)->Name("GhcQuasiStatic/h1_table_push")->Unit(benchmark::kMillisecond);
 
 // H1 under the dynamic ghc (docs/results.md): 7 motion tasks (CoM, hands'
@@ -125,24 +134,12 @@ BENCHMARK(BM_GhcQuasiStaticTablePush)->Name("GhcQuasiStatic/h1_table_push")->Uni
 // as in the right palm's contact: its point contact enabled, its position task
 // deleted, its set-point at 30 N.
 void BM_GhcTablePush(benchmark::State& state) {
-  auto c = Controller::fromFile(std::string(HIERARCH_MODELS_DIR) + "/../scenarios/h1_ghc_controller.yaml");
-  RobotState s = c->initialState();
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> u(-0.02, 0.02);
-  for (int k = 7; k < c->model().nq; ++k) s.q[k] += u(rng);
-  c->setConstraintEnabled("rh_contact", true);
-  const int position = c->taskIndex("rh_pos");
-  c->solver().setPriority(position, position, 1.0);
-  c->task("rh_push").setTarget(Vector3(0.0, 0.0, 30.0));
-  c->update(s, 0.0);
-  std::size_t failures = 0;
-  for (auto _ : state) {
-    const Command& cmd = c->update(s, 0.0);
-    if (cmd.status != SolveStatus::Optimal) ++failures;
-    benchmark::DoNotOptimize(cmd.tau.data());
-  }
-  state.counters["tasks"] = c->numTasks();
-  state.counters["failures"] = static_cast<double>(failures);
+  timeTablePushController(state, "h1_ghc_controller.yaml", [](Controller& c) {
+    c.setConstraintEnabled("rh_contact", true);
+    const int position = c.taskIndex("rh_pos");
+    c.solver().setPriority(position, position, 1.0);
+    c.task("rh_push").setTarget(Vector3(0.0, 0.0, 30.0));
+  });
 }
 BENCHMARK(BM_GhcTablePush)->Name("Ghc/h1_table_push")->Unit(benchmark::kMillisecond);
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "hierarch/sandbox/simulation_runner.hpp"
+#include "support/arms_on_table_expectations.hpp"
 #include "support/scenario_run.hpp"
 #include "support/test_models.hpp"
 
@@ -65,12 +66,6 @@ TEST(IcubBalanceH3, MinTorqueLowersTheTorqueAndHoldsTheMomentBound) {
   EXPECT_LE(bounded.metrics.max_abs_foot_moment_x, 4.0 + 1e-6);
 }
 
-double perContact(const std::vector<std::pair<std::string, double>>& v, const std::string& frame) {
-  for (const auto& [f, e] : v)
-    if (f == frame) return e;
-  return -1.0;
-}
-
 // H2(b): iCub on both feet puts its forearms on a table; the state machine
 // S1 ... S5 enables each forearm's point contact (at its lowest skin taxel)
 // when Bullet reports it on the table and regulates its normal force to 15 N
@@ -80,47 +75,13 @@ double perContact(const std::vector<std::pair<std::string, double>>& v, const st
 // tests/CMakeLists.txt).
 TEST(IcubBalanceH2b, ArmsRegulateTheirForceOnTheTableWhileTheFeetBalance) {
   SKIP_WITHOUT_ICUB();
-  const RunResult r = run("h2b_arms_on_table", ICUB_H2B_SECONDS);
-  const auto& m = r.metrics;
-  expectStood(r, ICUB_H2B_COM_RMS_BOUND);
-  EXPECT_LE(m.max_foot_slip, ICUB_H2B_SLIP_BOUND);
-  bool single = false, both = false;
-  for (const auto& e : r.events) {
-    if (e.text == "state 'S3_right_arm'" || e.text == "state 'S4_left_arm'") single = true;
-    if (e.text == "state 'S5_both_arms'") both = true;
-  }
-  EXPECT_TRUE(single) << "no single-arm state";
-  EXPECT_TRUE(both) << "never reached S5";
-  EXPECT_LT(m.max_abs_joint_velocity, ICUB_H2B_JOINT_VELOCITY_BOUND);
-  // The whole-body posture settles (a contact point on the pronation axis let
-  // it grow to 1.57 rad, docs/results.md).
-  bool posture_seen = false;
-  for (const auto& [task, error] : m.phases.back().steady_state_error)
-    if (task == "posture") {
-      posture_seen = true;
-      EXPECT_LT(error, ICUB_H2B_POSTURE_BOUND);
-    }
-  EXPECT_TRUE(posture_seen);
-  ASSERT_TRUE(m.has_arm_forces);
-  EXPECT_LT(m.arm_force_rms_error, ICUB_H2B_ARM_FORCE_BOUND);
-  for (const char* arm : {"r_forearm_skin_8", "l_forearm_skin_13"}) {
-    const double e = perContact(m.arm_force_per_contact, arm);
-    EXPECT_GE(e, 0.0) << arm;
-    EXPECT_LT(e, ICUB_H2B_ARM_FORCE_BOUND) << arm;
-  }
-  ASSERT_TRUE(m.has_wrench_estimation);
-  ASSERT_EQ(m.wrench_estimation_per_contact.size(), 4u);
-  for (const char* foot : {"l_sole", "r_sole"}) {
-    const double e = perContact(m.wrench_estimation_per_contact, foot);
-    EXPECT_GE(e, 0.0) << foot;
-    EXPECT_LT(e, ICUB_H2B_FOOT_ESTIMATION_BOUND) << foot;
-  }
-  for (const char* arm : {"r_forearm_skin_8", "l_forearm_skin_13"}) {
-    const double e = perContact(m.wrench_estimation_per_contact, arm);
-    EXPECT_GE(e, 0.0) << arm;
-    EXPECT_LT(e, ICUB_H2B_ARM_ESTIMATION_BOUND) << arm;
-  }
-  EXPECT_LT(m.wrench_estimation_rms_error, ICUB_H2B_ARM_ESTIMATION_BOUND);
+  // The bounds include the posture's: a contact point on the pronation axis let it grow to
+  // 1.57 rad (docs/results.md).
+  hierarch::test::expectArmsOnTable(
+      run("h2b_arms_on_table", ICUB_H2B_SECONDS), {{"l_sole", "r_sole"}, {"r_forearm_skin_8", "l_forearm_skin_13"}},
+      {ICUB_H2B_COM_RMS_BOUND, ICUB_H2B_SLIP_BOUND, ICUB_H2B_JOINT_VELOCITY_BOUND, ICUB_H2B_POSTURE_BOUND,
+       ICUB_H2B_ARM_FORCE_BOUND, ICUB_H2B_FOOT_ESTIMATION_BOUND, ICUB_H2B_ARM_ESTIMATION_BOUND,
+       ICUB_H2B_ARM_ESTIMATION_BOUND});
 }
 
 }  // namespace
