@@ -133,12 +133,12 @@ target_compile_definitions(icub_balance_test PRIVATE ICUB_H2B_SECONDS=15.0 ICUB_
   ICUB_H2B_ARM_FORCE_BOUND=0.3 ICUB_H2B_FOOT_ESTIMATION_BOUND=0.01 ICUB_H2B_ARM_ESTIMATION_BOUND=0.06
   ICUB_H2B_SLIP_BOUND=1.5e-3 ICUB_H2B_POSTURE_BOUND=0.5 ICUB_H2B_JOINT_VELOCITY_BOUND=2.5)
 # H2(b) bounds, measured in docs/results.md (H2(b)) over the test's duration.
-# Measured over the full 20 s: arm force rms 0.43 / 0.33 N (r / l), CoM rms 3.0e-4 m, foot slip
-# 1.37 mm (a creep of about 0.07 mm/s), posture error 0.24 rad at the end, max |qdot| 1.45 rad/s,
-# estimation rms 0.13 / 0.15 N (feet), 0.033 / 0.026 N (forearms).
-target_compile_definitions(balance_h2b_test PRIVATE H2B_DURATION=20.0 H2B_COM_RMS_BOUND=6e-4
-  H2B_ARM_FORCE_BOUND=1.0 H2B_FOOT_ESTIMATION_BOUND=0.4 H2B_ARM_ESTIMATION_BOUND=0.1
-  H2B_SLIP_BOUND=2.5e-3 H2B_POSTURE_BOUND=0.5 H2B_JOINT_VELOCITY_BOUND=3.0)
+# Measured over the full 20 s: arm force rms 0.32 / 0.16 N (r / l), CoM rms 2.6e-4 m, foot slip
+# 1.36 mm (a creep of about 0.07 mm/s), posture error 0.11 rad at the end, max |qdot| 1.50 rad/s,
+# estimation rms 0.12 / 0.14 N (feet), 0.018 / 0.0016 N (forearms).
+target_compile_definitions(balance_h2b_test PRIVATE H2B_DURATION=20.0 H2B_COM_RMS_BOUND=5e-4
+  H2B_ARM_FORCE_BOUND=0.6 H2B_FOOT_ESTIMATION_BOUND=0.3 H2B_ARM_ESTIMATION_BOUND=0.06
+  H2B_SLIP_BOUND=2.5e-3 H2B_POSTURE_BOUND=0.2 H2B_JOINT_VELOCITY_BOUND=2.5)
 # iCub H1 (table push, quasi-static GHC): 8.4 s of each rearrangement period, docs/results.md (H1, iCub).
 target_compile_definitions(icub_table_push_test PRIVATE ICUB_H1_SECONDS=8.4)
 

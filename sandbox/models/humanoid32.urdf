@@ -309,6 +309,15 @@
     <origin xyz="0 0 -0.0715" rpy="0 0 0"/>
   </joint>
   <link name="l_forearm"/>
+  <!-- the bottom of the forearm cylinder below l_forearm (radius 0.022 along the link's -x, which
+       points down with the forearm held forward and level): a contact point that turns with the
+       wrist pronation, as the cylinder's line contact on a table does -->
+  <joint name="l_forearm_bottom_joint" type="fixed">
+    <parent link="l_forearm_link"/>
+    <child link="l_forearm_bottom"/>
+    <origin xyz="-0.022 0 -0.0715" rpy="0 0 0"/>
+  </joint>
+  <link name="l_forearm_bottom"/>
   <joint name="l_wrist_pitch" type="revolute">
     <parent link="l_forearm_link"/>
     <child link="l_wrist_pitch_link"/>
@@ -492,6 +501,15 @@
     <origin xyz="0 0 -0.0715" rpy="0 0 0"/>
   </joint>
   <link name="r_forearm"/>
+  <!-- the bottom of the forearm cylinder below r_forearm (radius 0.022 along the link's -x, which
+       points down with the forearm held forward and level): a contact point that turns with the
+       wrist pronation, as the cylinder's line contact on a table does -->
+  <joint name="r_forearm_bottom_joint" type="fixed">
+    <parent link="r_forearm_link"/>
+    <child link="r_forearm_bottom"/>
+    <origin xyz="-0.022 0 -0.0715" rpy="0 0 0"/>
+  </joint>
+  <link name="r_forearm_bottom"/>
   <joint name="r_wrist_pitch" type="revolute">
     <parent link="r_forearm_link"/>
     <child link="r_wrist_pitch_link"/>

@@ -41,11 +41,11 @@ wrench_estimation:
     # in Bullet); the leg sensors carry the foot contacts.
     - {frame: l_foot_link, type: wrench, object: floor}
     - {frame: r_foot_link, type: wrench, object: floor}
-    - {frame: r_forearm, type: force, object: table}
-    - {frame: l_forearm, type: force, object: table}
+    - {frame: r_forearm_bottom, type: force, object: table}
+    - {frame: l_forearm_bottom, type: force, object: table}
 arm_force_regulation:
-  - {frame: r_forearm, object: table, value: 15, settle: 0.5}
-  - {frame: l_forearm, object: table, value: 15, settle: 0.5}
+  - {frame: r_forearm_bottom, object: table, value: 15, settle: 0.5}
+  - {frame: l_forearm_bottom, object: table, value: 15, settle: 0.5}
 states:
   - name: S1_stand
     transitions:
@@ -55,22 +55,22 @@ states:
       - {at: 0, set_target: {task: r_arm, value: [-0.5, 0, 0, 0.9707963267948966], duration: 1}}
       - {at: 0.3, set_target: {task: l_arm, value: [-0.5, 0, 0, 0.9707963267948966], duration: 1}}
     transitions:
-      - {to: S3_right_arm, on_contact: {frame: r_forearm, object: table, force_above: 1}}
-      - {to: S4_left_arm, on_contact: {frame: l_forearm, object: table, force_above: 1}}
+      - {to: S3_right_arm, on_contact: {frame: r_forearm_bottom, object: table, force_above: 1}}
+      - {to: S4_left_arm, on_contact: {frame: l_forearm_bottom, object: table, force_above: 1}}
   - name: S3_right_arm
     on_enter:
       - {at: 0, enable: {constraint: r_forearm_contact}}
       - {at: 0, set_target: {task: r_arm, value: [-0.5, 0, 0, 1.0707963267948966]}}
       - {at: 0, set_target: {task: r_arm_force, value: [0, 0, 15], duration: 0.3}}
     transitions:
-      - {to: S5_both_arms, on_contact: {frame: l_forearm, object: table, force_above: 1}}
+      - {to: S5_both_arms, on_contact: {frame: l_forearm_bottom, object: table, force_above: 1}}
   - name: S4_left_arm
     on_enter:
       - {at: 0, enable: {constraint: l_forearm_contact}}
       - {at: 0, set_target: {task: l_arm, value: [-0.5, 0, 0, 1.0707963267948966]}}
       - {at: 0, set_target: {task: l_arm_force, value: [0, 0, 15], duration: 0.3}}
     transitions:
-      - {to: S5_both_arms, on_contact: {frame: r_forearm, object: table, force_above: 1}}
+      - {to: S5_both_arms, on_contact: {frame: r_forearm_bottom, object: table, force_above: 1}}
   - name: S5_both_arms
     on_enter:
       - {at: 0, enable: {constraint: r_forearm_contact}}

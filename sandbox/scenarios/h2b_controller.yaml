@@ -1,13 +1,15 @@
 # Controller of scenario H2(b) (h2b_arms_on_table.yaml; issue #6, Nori et al. §4.2-4.4, the
 # experiment on four non-coplanar contacts): humanoid32 free floating on both feet, knees bent
-# (hip 0.3, knee -0.6, ankle -0.3: straight knees are a singularity of the feet's closed chains, see
-# below), the arms held forward (shoulder pitch -0.5, elbow 1.1708: each forearm 0.1 rad above
+# (hip 0.3, knee -0.6, ankle -0.3: straight knees are a singularity of the feet's closed chains,
+# docs/solvers.md), the arms held forward (shoulder pitch -0.5, elbow 1.1708: each forearm 0.1 rad above
 # level, 1 cm over a table).
 # Solver tsid with force_distribution momentum (f0 = 0, as H2a): the wrenches of every ENABLED
 # contact solve  A f = Hdot* - [m g; 0]  (Hdot* from the CoM task and the angular momentum) with
 # the least W-norm, and every wrench task on an enabled contact is a set-point of that
 # distribution (the paper's extra constraints w_ra = w_d, w_la = w_d of eq. 16). The forearm
-# contacts (point contacts at r_forearm / l_forearm) start disabled (wrench pinned to 0); the
+# contacts (point contacts at r_forearm_bottom / l_forearm_bottom, the cylinders' bottom under the
+# mid-forearm frames: a point on the pronation axis would leave the forearm's roll free in the
+# controller while the table's friction holds it in Bullet) start disabled (wrench pinned to 0); the
 # scenario's state machine enables each one when Bullet reports the forearm on the table, and
 # ramps its set-point (world axes: [0, 0, f_d], the table pushing the forearm up) to 15 N.
 robot:
@@ -73,13 +75,13 @@ constraints:
     contact_type: planar
   - name: r_forearm_contact    # enabled by the scenario on contact with the table
     type: contact
-    frame: r_forearm
+    frame: r_forearm_bottom
     contact_type: point
     enabled: false
     kd: 20                     # damps the forearm's residual velocity at the contact
   - name: l_forearm_contact
     type: contact
-    frame: l_forearm
+    frame: l_forearm_bottom
     contact_type: point
     enabled: false
     kd: 20
@@ -91,7 +93,7 @@ solver:
   force_distribution: momentum
   # Hdot*_angular = -K_w L - K_i int L dt. Damping alone (K_w 2, K_i 0, the paper's law) leaves the
   # zero dynamics unstable: the posture, lowest, cannot hold the robot's mean orientation, which
-  # only the contact moments can change, and the run diverges after 8 s. The integral of L
+  # only the contact moments can change, and the run diverges at 10.3 s. The integral of L
   # (Nava et al. 2016) closes that loop; docs/results.md H2(b).
   angular_momentum_gain: 10
   angular_momentum_integral_gain: 3

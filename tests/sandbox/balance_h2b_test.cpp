@@ -16,7 +16,7 @@ namespace {
 TEST(BalanceH2b, ArmsRegulateTheirForceOnTheTableWhileTheFeetBalance) {
   hierarch::test::expectArmsOnTable(
       hierarch::test::runShippedScenario("h2b_arms_on_table", H2B_DURATION),
-      {{"l_foot_link", "r_foot_link"}, {"r_forearm", "l_forearm"}},
+      {{"l_foot_link", "r_foot_link"}, {"r_forearm_bottom", "l_forearm_bottom"}},
       {H2B_COM_RMS_BOUND, H2B_SLIP_BOUND, H2B_JOINT_VELOCITY_BOUND, H2B_POSTURE_BOUND, H2B_ARM_FORCE_BOUND,
        H2B_FOOT_ESTIMATION_BOUND, H2B_ARM_ESTIMATION_BOUND, H2B_FOOT_ESTIMATION_BOUND});
 }
