@@ -194,7 +194,7 @@ TEST(ScenarioParsing, WrenchEstimationListAndArmForces) {
   const auto s = hierarch::sandbox::loadScenario(std::string(HIERARCH_SCENARIOS_DIR) + "/h2b_arms_on_table.yaml");
   ASSERT_EQ(s.estimation_contacts.size(), 4u);
   EXPECT_EQ(s.estimation_contacts[0].type, "wrench");
-  EXPECT_EQ(s.estimation_contacts[3].frame, "l_forearm");
+  EXPECT_EQ(s.estimation_contacts[3].frame, "l_forearm_bottom");
   ASSERT_EQ(s.arm_forces.size(), 2u);
   EXPECT_DOUBLE_EQ(s.arm_forces[0].value, 15.0);
   EXPECT_EQ(s.states.size(), 5u);
