@@ -40,6 +40,7 @@
 
 #include "alpha_schedule.hpp"
 #include "generalized_projector.hpp"
+#include "ghc_settings.hpp"
 #include "priority_matrix.hpp"
 #include "hierarch/problem/hierarchy_solver.hpp"
 #include "hierarch/registry/plugin_api.hpp"
@@ -51,20 +52,12 @@ class GhcSolver final : public HierarchySolver {
  public:
   explicit GhcSolver(const SolverSetup& setup)
       : config_(setup.config),
+        settings_(ghc::readSettings(setup.config)),
         nv_(setup.layout.nv()),
         na_(setup.layout.numActuated()),
         nw_(setup.layout.numWrenches()),
         nx_(setup.layout.size()),
         make_qp_(setup.make_qp) {
-    regularization_ = setup.config.get<double>("regularization", 1e-6);
-    if (!(regularization_ > 0.0))
-      setup.config.failAt("regularization", "must be positive (it keeps the QP strictly convex)");
-    wrench_regularization_ = setup.config.get<double>("wrench_regularization", regularization_);
-    if (!(wrench_regularization_ > 0.0)) setup.config.failAt("wrench_regularization", "must be positive");
-    epsilon_ = setup.config.get<double>("epsilon", 1e-9);
-    if (!(epsilon_ > 0.0)) setup.config.failAt("epsilon", "must be positive");
-    setup.config.has("levels");
-    if (setup.config.has("alpha")) config_alpha_ = ghc::readAlpha(setup.config);
     qp_ = make_qp_();
   }
 
@@ -89,7 +82,7 @@ class GhcSolver final : public HierarchySolver {
     }
     projectors_.configure(nv_, dims);
     schedule_.configure(nt_);
-    const Eigen::MatrixXd alpha = ghc::initialAlpha(config_alpha_, first_configure_, priorities, nt_, config_);
+    const Eigen::MatrixXd alpha = ghc::initialAlpha(settings_.alpha, first_configure_, priorities, nt_, config_);
     first_configure_ = false;
     for (int i = 0; i < nt_; ++i)
       for (int j = 0; j < nt_; ++j) projectors_.setAlpha(i, j, alpha(i, j));
@@ -133,7 +126,7 @@ class GhcSolver final : public HierarchySolver {
     schedule_.apply(ctx.time, projectors_);
     for (int k = 0; k < nt_; ++k)
       if (motion_[k] >= 0) J_.middleRows(projectors_.offset(k), tasks[k]->dimension()) = tasks[k]->matrix().leftCols(nv_);
-    projectors_.compute(J_, epsilon_);
+    projectors_.compute(J_, settings_.epsilon);
 
     // --- Constraint rows over x ------------------------------------------------
     int eq = 0, in = 0;
@@ -156,8 +149,8 @@ class GhcSolver final : public HierarchySolver {
     Eigen::VectorXd& g = problem.g;
     H.setZero();
     g.setZero();
-    H.diagonal().setConstant(2.0 * regularization_);
-    H.diagonal().tail(nw_).setConstant(2.0 * wrench_regularization_);
+    H.diagonal().setConstant(2.0 * settings_.regularization);
+    H.diagonal().tail(nw_).setConstant(2.0 * settings_.wrench_regularization);
     for (int k = 0; k < nt_; ++k) {
       const Task& t = *tasks[k];
       if (motion_[k] >= 0) {
@@ -314,10 +307,9 @@ class GhcSolver final : public HierarchySolver {
   }
 
   ConfigNode config_;
+  ghc::Settings settings_;
   int nv_, na_, nw_, nx_;
   int nt_ = 0, nm_ = 0, n_eq_ = 0, n_in_ = 0, max_wrench_rows_ = 0;
-  double regularization_ = 1e-6, wrench_regularization_ = 1e-6, epsilon_ = 1e-9;
-  Eigen::MatrixXd config_alpha_;
   bool first_configure_ = true, configured_ = false;
   std::vector<int> motion_;  // task -> motion index (its qdd' block), -1 for wrench tasks
   ghc::GeneralizedProjectors projectors_;

@@ -36,6 +36,7 @@
 
 #include "../ghc/alpha_schedule.hpp"
 #include "../ghc/generalized_projector.hpp"
+#include "../ghc/ghc_settings.hpp"
 #include "../ghc/priority_matrix.hpp"
 #include "hierarch/model.hpp"
 #include "hierarch/problem/hierarchy_solver.hpp"
@@ -48,6 +49,7 @@ class GhcQuasiStaticSolver final : public HierarchySolver {
  public:
   explicit GhcQuasiStaticSolver(const SolverSetup& setup)
       : config_(setup.config),
+        settings_(ghc::readSettings(setup.config)),
         model_(setup.model),
         nv_(setup.layout.nv()),
         na_(setup.layout.numActuated()),
@@ -56,14 +58,6 @@ class GhcQuasiStaticSolver final : public HierarchySolver {
         act_(setup.layout.actuatedOffset()),
         contacts_(setup.layout.contacts()),
         make_qp_(setup.make_qp) {
-    regularization_ = setup.config.get<double>("regularization", 1e-6);
-    if (!(regularization_ > 0.0)) setup.config.failAt("regularization", "must be positive");
-    wrench_regularization_ = setup.config.get<double>("wrench_regularization", regularization_);
-    if (!(wrench_regularization_ > 0.0)) setup.config.failAt("wrench_regularization", "must be positive");
-    epsilon_ = setup.config.get<double>("epsilon", 1e-9);
-    if (!(epsilon_ > 0.0)) setup.config.failAt("epsilon", "must be positive");
-    setup.config.has("levels");
-    if (setup.config.has("alpha")) config_alpha_ = ghc::readAlpha(setup.config);
     qp_ = make_qp_();
     // Unactuated velocity coordinates (the root's, for a floating base).
     for (int k = 0; k < nv_; ++k)
@@ -87,7 +81,7 @@ class GhcQuasiStaticSolver final : public HierarchySolver {
     nr_ = rows;
     projectors_.configure(nv_, dims);
     schedule_.configure(nt_);
-    const Eigen::MatrixXd alpha = ghc::initialAlpha(config_alpha_, first_configure_, priorities, nt_, config_);
+    const Eigen::MatrixXd alpha = ghc::initialAlpha(settings_.alpha, first_configure_, priorities, nt_, config_);
     first_configure_ = false;
     for (int i = 0; i < nt_; ++i)
       for (int j = 0; j < nt_; ++j) projectors_.setAlpha(i, j, alpha(i, j));
@@ -124,7 +118,7 @@ class GhcQuasiStaticSolver final : public HierarchySolver {
         target_.segment(offset_[k], d).setZero();
     }
     schedule_.apply(ctx.time, projectors_);
-    projectors_.compute(J_, epsilon_);
+    projectors_.compute(J_, settings_.epsilon);
 
     // --- F(z) = G z + g --------------------------------------------------------
     for (int k = 0; k < nt_; ++k) {
@@ -144,8 +138,8 @@ class GhcQuasiStaticSolver final : public HierarchySolver {
 
     // --- Objective ---------------------------------------------------------------
     problem_.H.setZero();
-    problem_.H.diagonal().setConstant(2.0 * regularization_);
-    problem_.H.diagonal().tail(nw_).setConstant(2.0 * wrench_regularization_);
+    problem_.H.diagonal().setConstant(2.0 * settings_.regularization);
+    problem_.H.diagonal().tail(nw_).setConstant(2.0 * settings_.wrench_regularization);
     problem_.H.diagonal().head(nr_).array() += 2.0;
     problem_.g.setZero();
     problem_.g.head(nr_) = -2.0 * target_.head(nr_);
@@ -233,13 +227,12 @@ class GhcQuasiStaticSolver final : public HierarchySolver {
   }
 
   ConfigNode config_;
+  ghc::Settings settings_;
   const Model& model_;
   int nv_, na_, nw_, nx_, act_;
   std::vector<ContactVariable> contacts_;
   std::vector<int> unactuated_;
   int nt_ = 0, nr_ = 0, nz_ = 0, n_eq_ = 0, n_rows_ = 0;
-  double regularization_ = 1e-6, wrench_regularization_ = 1e-6, epsilon_ = 1e-9;
-  Eigen::MatrixXd config_alpha_;
   bool first_configure_ = true, configured_ = false;
   std::vector<int> offset_;  // task -> first row of its wrench in z, -1 for wrench tasks
   ghc::GeneralizedProjectors projectors_;
