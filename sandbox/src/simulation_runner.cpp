@@ -484,23 +484,22 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
   m.max_step_time_us = step_max;
   computeRunMetrics(log, mc, director.phases(), dt, m);
   force_tasks.finish(m);
+  // Per contact: (frame of specs[i], rms of channels[i].error); returns the pooled rms.
+  auto perContactRms = [](const auto& specs, const auto& channels, std::vector<std::pair<std::string, double>>& out) {
+    SettledRms pooled;
+    for (std::size_t i = 0; i < channels.size(); ++i) {
+      out.emplace_back(specs[i].frame, channels[i].error.rms());
+      pooled.pool(channels[i].error);
+    }
+    return pooled.rms();
+  };
   if (estimation_list) {
     m.has_wrench_estimation = true;
-    SettledRms pooled;
-    for (std::size_t i = 0; i < estimated.size(); ++i) {
-      m.wrench_estimation_per_contact.emplace_back(scenario.estimation_contacts[i].frame, estimated[i].error.rms());
-      pooled.pool(estimated[i].error);
-    }
-    m.wrench_estimation_rms_error = pooled.rms();
+    m.wrench_estimation_rms_error = perContactRms(scenario.estimation_contacts, estimated, m.wrench_estimation_per_contact);
   }
   if (!arm_forces.empty()) {
     m.has_arm_forces = true;
-    SettledRms pooled;
-    for (std::size_t i = 0; i < arm_forces.size(); ++i) {
-      m.arm_force_per_contact.emplace_back(scenario.arm_forces[i].frame, arm_forces[i].error.rms());
-      pooled.pool(arm_forces[i].error);
-    }
-    m.arm_force_rms_error = pooled.rms();
+    m.arm_force_rms_error = perContactRms(scenario.arm_forces, arm_forces, m.arm_force_per_contact);
   }
   if (!feet.empty()) {
     m.has_feet = true;
