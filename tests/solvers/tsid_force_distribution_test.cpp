@@ -13,18 +13,26 @@
 namespace hierarch {
 namespace {
 
+// humanoid32 standing on both feet: the configuration up to `tasks:` (with
+// `joints`, the initial joint values) and the feet's constraints.
+std::string humanoidHeader(const std::string& joints = "") {
+  return "robot: {urdf: " + test::projectModel("humanoid32") + ", base: floating}\n"
+         "control_period: 0.001\n"
+         "initial_state: {base_pose: [0, 0, 0.62, 0, 0, 0, 1]" + (joints.empty() ? "" : ", joints: " + joints) + "}\n"
+         "tasks:\n";
+}
+const char* const kFeet =
+    "  - {name: dynamics, type: equation-of-motion}\n"
+    "  - {name: left_foot, type: contact, frame: l_sole, contact_type: planar}\n"
+    "  - {name: right_foot, type: contact, frame: r_sole, contact_type: planar}\n";
+
 std::string yaml(const std::string& distribution, const std::string& extra = "", const std::string& contacts = "") {
   std::ostringstream y;
-  y << "robot: {urdf: " << test::projectModel("humanoid32") << ", base: floating}\n"
-    << "control_period: 0.001\n"
-    << "initial_state: {base_pose: [0, 0, 0.62, 0, 0, 0, 1]}\n"
-    << "tasks:\n"
+  y << humanoidHeader()
     << "  - {name: com, type: com, kp: 30, kd: 12}\n"
     << "  - {name: posture, type: posture, kp: 10, kd: 6}\n"
     << "constraints:\n"
-    << "  - {name: dynamics, type: equation-of-motion}\n"
-    << "  - {name: left_foot, type: contact, frame: l_sole, contact_type: planar}\n"
-    << "  - {name: right_foot, type: contact, frame: r_sole, contact_type: planar}\n"
+    << kFeet
     << "solver: {type: tsid, levels: [[com], [posture]], force_distribution: " << distribution
     << ", angular_momentum_gain: 2" << extra;
   if (!contacts.empty()) y << ", contacts: " << contacts;
@@ -220,19 +228,13 @@ TEST(TsidForceDistribution, ConfigurationErrors) {
 // as set-points; `arms`: the enabled flag of both forearm contacts.
 std::string armsYaml(bool arms, const std::string& distribution = "momentum", const std::string& r_target = "[0, 0, 15]") {
   std::ostringstream y;
-  y << "robot: {urdf: " << test::projectModel("humanoid32") << ", base: floating}\n"
-    << "control_period: 0.001\n"
-    << "initial_state: {base_pose: [0, 0, 0.62, 0, 0, 0, 1], joints: {r_shoulder_pitch: -0.5, r_elbow: 1.0708,"
-    << " l_shoulder_pitch: -0.5, l_elbow: 1.0708}}\n"
-    << "tasks:\n"
+  y << humanoidHeader("{r_shoulder_pitch: -0.5, r_elbow: 1.0708, l_shoulder_pitch: -0.5, l_elbow: 1.0708}")
     << "  - {name: r_force, type: wrench, contact: r_arm, axes: world, target: " << r_target << "}\n"
     << "  - {name: l_force, type: wrench, contact: l_arm, axes: world, target: [1, -2, 12]}\n"
     << "  - {name: com, type: com, kp: 30, kd: 12}\n"
     << "  - {name: posture, type: posture, kp: 10, kd: 6}\n"
     << "constraints:\n"
-    << "  - {name: dynamics, type: equation-of-motion}\n"
-    << "  - {name: left_foot, type: contact, frame: l_sole, contact_type: planar}\n"
-    << "  - {name: right_foot, type: contact, frame: r_sole, contact_type: planar}\n"
+    << kFeet
     << "  - {name: r_arm, type: contact, frame: r_forearm, contact_type: point, enabled: " << (arms ? "true" : "false") << "}\n"
     << "  - {name: l_arm, type: contact, frame: l_forearm, contact_type: point, enabled: " << (arms ? "true" : "false") << "}\n"
     << "solver: {type: tsid, levels: [[r_force, l_force, com], [posture]], force_distribution: " << distribution
