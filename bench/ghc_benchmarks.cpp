@@ -52,9 +52,9 @@ std::unique_ptr<Controller> makeController(const Setup& s, int n, std::mt19937& 
   std::vector<std::string> names{"posture"};
   for (int k = 0; k < n; ++k) names.push_back("t" + std::to_string(k));
   std::shuffle(names.begin(), names.end(), rng);
-  y << "solver: {type: ghc, regularization: 1.0e-6, levels: [";
+  y << "levels: [";
   for (std::size_t k = 0; k < names.size(); ++k) y << (k ? ", [" : "[") << names[k] << "]";
-  y << "]}\n";
+  y << "]\nsolver: {type: ghc, ghc: {regularization: 1.0e-6}}\n";
   auto c = Controller::fromConfig(ConfigNode::loadString(y.str(), "bench.yaml"));
   VectorX posture(c->model().nv - (s.floating ? 6 : 0));
   for (int k = 0; k < posture.size(); ++k) posture[k] = 0.5 * u(rng);

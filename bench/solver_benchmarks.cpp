@@ -46,8 +46,8 @@ std::unique_ptr<SolverCase> makeCase(const std::string& solver, const std::strin
   }
   y << "  - {name: posture, type: posture, kp: " << U(5, 50) << "}\n"
     << "constraints:\n  - {name: dynamics, type: equation-of-motion}\n"
-    << "solver: {type: " << solver << ", levels: [" << levels << "[posture]]"
-    << (solver == "tsid" ? "" : ", regularization: 1.0e-8") << "}\n";
+    << "levels: [" << levels << "[posture]]\n"
+    << "solver: {type: " << solver << (solver == "tsid" ? "" : ", " + solver + ": {regularization: 1.0e-8}") << "}\n";
   auto c = std::make_unique<SolverCase>();
   c->controller = Controller::fromConfig(ConfigNode::loadString(y.str(), "bench.yaml"));
   Controller& ctl = *c->controller;

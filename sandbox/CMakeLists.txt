@@ -10,7 +10,6 @@ add_library(hierarch_sandbox SHARED
   src/scenario_parser.cpp
   src/robot_collider.cpp
   src/lemniscate_trajectory.cpp
-  src/priority_mirror.cpp
   src/scenario_director.cpp
   src/simulation_log.cpp
   src/run_metrics.cpp

@@ -26,6 +26,13 @@ add_library(hierarch SHARED
   src/problem/constraint.cpp
   src/problem/controller.cpp
   src/problem/robot_state_reader.cpp
+  src/problem/stack_config.cpp
+  src/problem/priority_schedule.cpp
+  src/problem/controller_hierarchy.cpp
+  # run-time sequencing: controller events, timelines, the task-sequencing state machine
+  src/sequencing/controller_event.cpp
+  src/sequencing/event_timeline.cpp
+  src/sequencing/task_sequencer.cpp
   # QP layer
   src/qp/qp_problem.cpp
   src/qp/active_set_qp.cpp

@@ -70,6 +70,15 @@ hierarch_allocation_test(qp_no_allocation_test qp/qp_no_allocation_test.cpp)
 # The controller end to end (task, constraint and solver plugins).
 hierarch_test(controller_test problem/controller_test.cpp)
 add_dependencies(controller_test hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_weighted)
+# The solver-agnostic stack, the run-time hierarchy and the task sequencer (every solver plugin).
+set(HIERARCH_ALL_SOLVERS hierarch_plugin_solver_weighted hierarch_plugin_solver_hqp hierarch_plugin_solver_ghc
+  hierarch_plugin_solver_ghc_quasistatic hierarch_plugin_solver_tsid)
+hierarch_test(stack_config_test problem/stack_config_test.cpp)
+add_dependencies(stack_config_test hierarch_plugin_tasks hierarch_plugin_constraints ${HIERARCH_ALL_SOLVERS})
+hierarch_test(controller_hierarchy_test problem/controller_hierarchy_test.cpp)
+add_dependencies(controller_hierarchy_test hierarch_plugin_tasks hierarch_plugin_constraints ${HIERARCH_ALL_SOLVERS})
+hierarch_test(task_sequencer_test sequencing/task_sequencer_test.cpp)
+add_dependencies(task_sequencer_test hierarch_plugin_tasks hierarch_plugin_constraints ${HIERARCH_ALL_SOLVERS})
 hierarch_allocation_test(controller_no_allocation_test problem/controller_no_allocation_test.cpp)
 target_compile_definitions(controller_no_allocation_test PRIVATE HIERARCH_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/sandbox/configs")
 add_dependencies(controller_no_allocation_test hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_weighted)

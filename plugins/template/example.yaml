@@ -28,10 +28,11 @@ constraints:
   - name: joint_positions
     type: joint-position-limits
 
+levels: [[end_effector], [centering]]
 solver:
   type: weighted
-  levels: [[end_effector], [centering]]
-  regularization: 1.0e-6
+  weighted:
+    regularization: 1.0e-6
 
 qp:
   type: active-set

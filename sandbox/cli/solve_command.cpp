@@ -38,6 +38,7 @@ int runSolve(const std::vector<std::string>& args) {
   if (cl.options.count("--state"))
     state = readRobotState(controller->model(), ConfigNode::loadFile(cl.option("--state", "")));
   const Command& command = controller->update(state, 0.0);
+  for (const std::string& w : controller->warnings()) std::fprintf(stderr, "warning: %s\n", w.c_str());
 
   if (cl.has("--json")) {
     sandbox::JsonWriter w;
@@ -54,6 +55,9 @@ int runSolve(const std::vector<std::string>& args) {
           .endObject();
     w.endArray();
     w.key("status").value(toString(command.status));
+    w.key("warnings").beginArray();
+    for (const std::string& text : controller->warnings()) w.value(text);
+    w.endArray();
     if (!command.message.empty()) w.key("message").value(command.message);
     w.key("iterations").value(command.iterations).key("solve_time_us").value(command.solve_time_us);
     w.endObject();

@@ -79,10 +79,11 @@ constraints:
   - name: torques
     type: torque-limits
 
+levels: [[com], [left_hand, right_hand], [head], [posture]]
 solver:
   type: weighted
-  levels: [[com], [left_hand, right_hand], [head], [posture]]
-  regularization: 1.0e-6
+  weighted:
+    regularization: 1.0e-6
 
 qp:
   type: active-set

@@ -50,10 +50,11 @@ constraints:
     influence_distance: 0.15
     gain: 0.5
 
+levels: [[end_effector], [elbow], [posture]]   # used by hqp and ghc; weighted uses the weights
 solver:
   type: weighted
-  levels: [[end_effector], [elbow], [posture]]   # used by hqp and ghc; weighted uses the weights
-  regularization: 1.0e-6
+  weighted:
+    regularization: 1.0e-6
 
 qp:
   type: active-set

@@ -110,8 +110,9 @@ constraints:
   - {name: rh_contact, type: contact, frame: r_hand, contact_type: point, enabled: false, kd: 20}
   - {name: lh_contact, type: contact, frame: l_hand, contact_type: point, enabled: false, kd: 20}
 
+levels: [[com], [rh_pos, lh_pos, rh_push, lh_push], [rh_ori, lh_ori, head], [posture]]
 solver:
   type: ghc
-  levels: [[com], [rh_pos, lh_pos, rh_push, lh_push], [rh_ori, lh_ori, head], [posture]]
-  regularization: 1.0e-6
-  wrench_regularization: 1.0e-12
+  ghc:
+    regularization: 1.0e-6
+    wrench_regularization: 1.0e-12

@@ -86,15 +86,16 @@ constraints:
     enabled: false
     kd: 20
 
+levels: [[r_arm_force, l_arm_force, com], [r_arm, l_arm], [posture]]
 solver:
   type: tsid
-  levels: [[r_arm_force, l_arm_force, com], [r_arm, l_arm], [posture]]
-  rank_tolerance: 1.0e-6
-  force_distribution: momentum
-  # Hdot*_angular = -K_w L - K_i int L dt. Damping alone (K_w 2, K_i 0, the paper's law) leaves the
-  # zero dynamics unstable: the posture, lowest, cannot hold the robot's mean orientation, which
-  # only the contact moments can change, and the run diverges at 10.3 s. The integral of L
-  # (Nava et al. 2016) closes that loop; docs/results.md H2(b).
-  angular_momentum_gain: 10
-  angular_momentum_integral_gain: 3
-  moment_weight: 1.0e4
+  tsid:
+    rank_tolerance: 1.0e-6
+    force_distribution: momentum
+    # Hdot*_angular = -K_w L - K_i int L dt. Damping alone (K_w 2, K_i 0, the paper's law) leaves the
+    # zero dynamics unstable: the posture, lowest, cannot hold the robot's mean orientation, which
+    # only the contact moments can change, and the run diverges at 10.3 s. The integral of L
+    # (Nava et al. 2016) closes that loop; docs/results.md H2(b).
+    angular_momentum_gain: 10
+    angular_momentum_integral_gain: 3
+    moment_weight: 1.0e4

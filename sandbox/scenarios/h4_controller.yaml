@@ -26,6 +26,6 @@ constraints:
   - name: dynamics
     type: equation-of-motion
 
+levels: [[press], [posture]]
 solver:
   type: ghc
-  levels: [[press], [posture]]

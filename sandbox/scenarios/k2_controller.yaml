@@ -94,7 +94,8 @@ constraints:
     type: torque-limits
     limit: 10.0
 
+levels: [[elbow, ee_down], [end_effector, ee_xy, force], [posture]]
 solver:
   type: ghc
-  levels: [[elbow, ee_down], [end_effector, ee_xy, force], [posture]]
-  regularization: 1.0e-4
+  ghc:
+    regularization: 1.0e-4

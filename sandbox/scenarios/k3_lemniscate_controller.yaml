@@ -44,7 +44,8 @@ constraints:
     type: torque-limits
     limit: 2.0
 
+levels: [[posture], [elbow], [end_effector]]
 solver:
   type: ghc
-  levels: [[posture], [elbow], [end_effector]]
-  regularization: 0.01
+  ghc:
+    regularization: 0.01

@@ -45,7 +45,8 @@ constraints:
     type: torque-limits
     limit: 2.0
 
+levels: [[posture], [elbow], [end_effector]]   # ignored by the weighted solver
 solver:
   type: weighted
-  levels: [[posture], [elbow], [end_effector]]   # ignored by the weighted solver
-  regularization: 1.0e-6        # 0.01 would swamp tasks of weight 1e-3 .. 1e-6
+  weighted:
+    regularization: 1.0e-6        # 0.01 would swamp tasks of weight 1e-3 .. 1e-6

@@ -76,7 +76,9 @@ void ForceTaskFeedback::record(double t, double* row) {
   for (Channel& c : channels_) {
     c.measured[0] += c.smoothing * (world_.normalContactForce(c.link, c.object) - c.measured[0]);
     const int index = controller_.taskIndex(c.task);
-    const bool present = index >= 0;
+    // Under GHC a deleted task is present (alpha_ii = 1; the state below says
+    // whether it counts); under the other solvers it acts no more.
+    const bool present = index >= 0 && (director_.isGhc() || !controller_.isDeleted(index));
     if (present && !c.present) c.added_at = t;
     c.present = present;
     // The reference of this period without Task::target() (which allocates):
@@ -97,7 +99,7 @@ void ForceTaskFeedback::record(double t, double* row) {
       if (c.wrench) {
         state = t < c.entered_states + c.settle ? 1 : 2;
       } else if (director_.isGhc()) {
-        const PriorityMirror& a = director_.alphas();
+        const AlphaView a = director_.alphas();
         if (a.target(index, index) == 0.0 && a.value(index, index, t) == 0.0)
           state = t < a.lastChange(index) + c.settle ? 1 : 2;
       } else {

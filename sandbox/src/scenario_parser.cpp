@@ -7,8 +7,6 @@
 namespace hierarch::sandbox {
 namespace {
 
-const char* const kEventKinds[] = {"set_target", "trajectory", "transition", "hierarchy", "insert", "delete", "enable", "disable"};
-
 std::string fmt(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", x);
@@ -26,100 +24,6 @@ std::string estimationContactType(const ConfigNode& node) {
   const std::string type = node.get<std::string>("type", "force");
   if (type != "force" && type != "wrench") node.failAt("type", "unknown contact type '" + type + "'; known: force, wrench");
   return type;
-}
-
-std::vector<std::vector<std::string>> readLevels(const ConfigNode& node, const std::string& key) {
-  const ConfigNode levels = node.child(key);
-  if (!levels.valid() || !levels.isSequence() || levels.yaml().size() == 0)
-    node.failAt(key, "expected a list of levels, e.g. [[a], [b, c]]");
-  std::vector<std::vector<std::string>> out;
-  for (const YAML::Node& level : levels.yaml()) {
-    std::vector<std::string> names;
-    try {
-      if (level.IsSequence())
-        for (const YAML::Node& n : level) names.push_back(n.as<std::string>());
-      else
-        names.push_back(level.as<std::string>());
-    } catch (const YAML::Exception&) {
-      node.failAt(key, "expected task names");
-    }
-    if (names.empty()) node.failAt(key, "a level is empty");
-    out.push_back(names);
-  }
-  return out;
-}
-
-ScenarioEvent parseEvent(const ConfigNode& node, bool in_state) {
-  if (!node.isMap()) node.fail("an event must be a map: {at: t, <kind>: {...}}");
-  ScenarioEvent e;
-  e.node = node;
-  e.at = in_state ? node.get<double>("at", 0.0) : node.get<double>("at");
-  if (!(e.at >= 0.0)) node.failAt("at", "must be >= 0");
-  std::vector<std::string> kinds;
-  for (const char* k : kEventKinds)
-    if (node.has(k)) kinds.push_back(k);
-  if (kinds.size() != 1) {
-    node.checkNoUnknownKeys();
-    node.fail(kinds.empty() ? "no event: expected one of set_target, trajectory, transition, hierarchy, insert, delete, enable, disable"
-                            : "more than one event in one entry ('" + kinds[0] + "', '" + kinds[1] + "')");
-  }
-  const std::string kind = kinds[0];
-  const ConfigNode body = node.child(kind, kind);
-  if (!body.isMap()) node.failAt(kind, "expected a map");
-  if (kind == "set_target") {
-    e.kind = ScenarioEvent::Kind::SetTarget;
-    e.task = body.get<std::string>("task");
-    e.value = body.vector("value", -1);
-    e.duration = positive(body, "duration", 0.0, true);
-  } else if (kind == "trajectory") {
-    e.kind = ScenarioEvent::Kind::Trajectory;
-    e.task = body.get<std::string>("task");
-    const std::string type = body.get<std::string>("type", "lemniscate");
-    if (type != "lemniscate" && type != "sinusoid")
-      body.failAt("type", "unknown trajectory type '" + type + "'; known: lemniscate, sinusoid");
-    e.sinusoid = type == "sinusoid";
-    e.has_center = !e.sinusoid || body.has("center");
-    if (e.has_center) e.center = body.vector("center", 3);
-    e.amplitude = body.vector("amplitude", 3);
-    e.period = positive(body, "period", 1.0, false);
-  } else if (kind == "transition") {
-    e.kind = ScenarioEvent::Kind::Transition;
-    e.task = body.get<std::string>("task_i");
-    e.task_j = body.get<std::string>("task_j");
-    e.to = body.get<double>("to");
-    if (!(e.to >= 0.0 && e.to <= 1.0)) body.failAt("to", "alpha must be in [0, 1], got " + fmt(e.to));
-    e.duration = positive(body, "duration", 1.0, true);
-  } else if (kind == "hierarchy") {
-    e.kind = ScenarioEvent::Kind::Hierarchy;
-    e.levels = readLevels(body, "levels");
-    e.duration = positive(body, "duration", 1.0, true);
-    e.name = body.get<std::string>("name", "");
-    const ConfigNode weights = body.child("weights");
-    if (weights.valid()) {
-      if (!weights.isMap()) body.failAt("weights", "expected a map {task: weight}");
-      for (const auto& [task, w] : weights.entries()) {
-        double value = 0.0;
-        try {
-          value = w.yaml().as<double>();
-        } catch (const YAML::Exception&) {
-          w.fail("weights: '" + task + "': expected a number");
-        }
-        if (!(value >= 0.0)) w.fail("weights: '" + task + "': must be >= 0");
-        e.weights[task] = value;
-      }
-    }
-  } else if (kind == "enable" || kind == "disable") {
-    e.kind = kind == "enable" ? ScenarioEvent::Kind::Enable : ScenarioEvent::Kind::Disable;
-    e.constraint = body.get<std::string>("constraint");
-  } else {  // insert / delete
-    e.kind = kind == "insert" ? ScenarioEvent::Kind::Insert : ScenarioEvent::Kind::Delete;
-    e.task = body.get<std::string>("task");
-    e.duration = positive(body, "duration", 1.0, true);
-    if (e.kind == ScenarioEvent::Kind::Insert) e.insert_level = body.get<int>("level", -1);
-  }
-  body.checkNoUnknownKeys();
-  node.checkNoUnknownKeys();
-  return e;
 }
 
 SceneObjectSpec parseObject(const ConfigNode& node) {
@@ -171,16 +75,6 @@ SceneObjectSpec parseObject(const ConfigNode& node) {
   return s;
 }
 
-ContactCondition parseContact(const ConfigNode& node, const std::string& value_key) {
-  if (!node.isMap()) node.fail("expected a map {frame, object, " + value_key + "}");
-  ContactCondition c;
-  c.frame = node.get<std::string>("frame");
-  c.object = node.get<std::string>("object");
-  c.force_above = node.get<double>(value_key, 0.0);
-  node.checkNoUnknownKeys();
-  return c;
-}
-
 ConfigNode controllerConfig(const ConfigNode& root, bool gravity) {
   const ConfigNode c = root.child("controller", "controller");
   if (!c.valid()) root.fail("missing required key 'controller' (a controller YAML path or an inline mapping)");
@@ -213,6 +107,39 @@ ConfigNode controllerConfig(const ConfigNode& root, bool gravity) {
 
 }  // namespace
 
+TaskSequencer::Options scenarioSequencerOptions() {
+  TaskSequencer::Options o;
+  o.custom_events = {"trajectory"};
+  o.custom_conditions = {"on_contact"};
+  return o;
+}
+
+ContactCondition contactConditionOf(const ConfigNode& node, const std::string& value_key) {
+  if (!node.isMap()) node.fail("expected a map {frame, object, " + value_key + "}");
+  ContactCondition c;
+  c.frame = node.get<std::string>("frame");
+  c.object = node.get<std::string>("object");
+  c.force_above = node.get<double>(value_key, 0.0);
+  node.checkNoUnknownKeys();
+  return c;
+}
+
+TrajectorySpec trajectoryOf(const ScenarioEvent& e) {
+  const ConfigNode& body = e.body;
+  TrajectorySpec t;
+  t.task = body.get<std::string>("task");
+  const std::string type = body.get<std::string>("type", "lemniscate");
+  if (type != "lemniscate" && type != "sinusoid")
+    body.failAt("type", "unknown trajectory type '" + type + "'; known: lemniscate, sinusoid");
+  t.sinusoid = type == "sinusoid";
+  t.has_center = !t.sinusoid || body.has("center");
+  if (t.has_center) t.center = body.vector("center", 3);
+  t.amplitude = body.vector("amplitude", 3);
+  t.period = positive(body, "period", 1.0, false);
+  body.checkNoUnknownKeys();
+  return t;
+}
+
 Scenario parseScenario(const ConfigNode& root) {
   if (!root.isMap()) root.fail("a scenario must be a map (controller, duration, gravity, scene, timeline, states)");
   Scenario s;
@@ -223,59 +150,43 @@ Scenario parseScenario(const ConfigNode& root) {
   s.gravity = root.get<bool>("gravity", true);
   s.controller = controllerConfig(root, s.gravity);
   for (const ConfigNode& o : root.sequence("scene", "scene object")) s.scene.push_back(parseObject(o));
+  const TaskSequencer::Options options = scenarioSequencerOptions();
   {
     // Sorted by time through an index: assigning a YAML::Node (inside
     // ConfigNode) rewrites the tree it refers to, so events are only ever
     // copy-constructed, never assigned.
     std::vector<ScenarioEvent> events;
-    for (const ConfigNode& e : root.sequence("timeline", "timeline event")) events.push_back(parseEvent(e, false));
+    for (const ConfigNode& e : root.sequence("timeline", "timeline event"))
+      events.push_back(parseControllerEvent(e, false, options.custom_events));
     std::vector<std::size_t> order(events.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return events[a].at < events[b].at; });
     s.timeline.reserve(events.size());
     for (const std::size_t i : order) s.timeline.push_back(events[i]);
   }
-  for (const ConfigNode& st : root.sequence("states", "state")) {
-    if (!st.isMap()) st.fail("a state must be a map {name, on_enter, transitions}");
-    ScenarioState state;
-    state.node = st;
-    state.name = st.get<std::string>("name");
-    const ConfigNode named = st.withContext("state '" + state.name + "'");
-    for (const ScenarioState& other : s.states)
-      if (other.name == state.name) named.failAt("name", "duplicate state '" + state.name + "'");
-    for (const ConfigNode& e : named.sequence("on_enter", "state '" + state.name + "': event"))
-      state.on_enter.push_back(parseEvent(e, true));
-    for (const ConfigNode& t : named.sequence("transitions", "state '" + state.name + "': transition")) {
-      if (!t.isMap()) t.fail("a transition must be a map {to, after | on_contact}");
-      StateTransition tr;
-      tr.node = t;
-      tr.to = t.get<std::string>("to");
-      const bool timed = t.has("after"), contact = t.has("on_contact");
-      if (timed == contact) t.fail("a transition needs exactly one of 'after' and 'on_contact'");
-      if (timed) tr.after = positive(t, "after", 0.0, true);
-      if (contact) {
-        tr.on_contact = true;
-        tr.contact = parseContact(t.child("on_contact", t.context() + ": on_contact"), "force_above");
-      }
-      t.checkNoUnknownKeys();
-      state.transitions.push_back(tr);
+  for (const ScenarioEvent& e : s.timeline)
+    if (e.kind == ControllerEvent::Kind::Custom) trajectoryOf(e);
+  if (root.has("states")) {
+    s.states_node = root.child("states", "states");
+    const TaskSequencer sequencer = TaskSequencer::fromConfig(s.states_node, options);
+    s.states = sequencer.states();
+    for (const SequencerState& st : s.states) {
+      for (const ScenarioEvent& e : st.on_enter)
+        if (e.kind == ControllerEvent::Kind::Custom) trajectoryOf(e);
+      for (const SequencerTransition& tr : st.transitions)
+        if (tr.kind == SequencerTransition::Kind::Custom)
+          contactConditionOf(tr.node.child(tr.custom, tr.node.context() + ": " + tr.custom), "force_above");
     }
-    named.checkNoUnknownKeys();
-    s.states.push_back(state);
   }
-  for (const ScenarioState& st : s.states)
-    for (const StateTransition& tr : st.transitions)
-      if (std::none_of(s.states.begin(), s.states.end(), [&](const ScenarioState& x) { return x.name == tr.to; }))
-        tr.node.failAt("to", "unknown state '" + tr.to + "'");
   if (root.has("force_reference")) {
     s.force_reference_node = root.child("force_reference", "force_reference");
     if (s.force_reference_node.isMap()) s.force_settle = positive(s.force_reference_node, "settle", 0.0, true);
-    s.force_reference = parseContact(s.force_reference_node, "value");
+    s.force_reference = contactConditionOf(s.force_reference_node, "value");
     s.has_force_reference = true;
   }
   if (root.has("obstacle")) {
     s.obstacle_node = root.child("obstacle", "obstacle");
-    const ContactCondition o = parseContact(s.obstacle_node, "unused");
+    const ContactCondition o = contactConditionOf(s.obstacle_node, "unused");
     s.has_obstacle = true;
     s.obstacle_frame = o.frame;
     s.obstacle_object = o.object;
@@ -350,7 +261,7 @@ Scenario parseScenario(const ConfigNode& root) {
   }
   for (const ForceTaskSpec& f : s.force_tasks)
     for (const std::string& name : f.states)
-      if (std::none_of(s.states.begin(), s.states.end(), [&](const ScenarioState& x) { return x.name == name; }))
+      if (std::none_of(s.states.begin(), s.states.end(), [&](const SequencerState& x) { return x.name == name; }))
         f.node.failAt("states", "unknown state '" + name + "'");
   for (const ConfigNode& f : root.sequence("feet", "foot")) {
     if (!f.isMap()) f.fail("a foot must be a map {frame, size: [x, y], center: [x, y]}");

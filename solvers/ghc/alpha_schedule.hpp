@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "generalized_projector.hpp"
+#include <Eigen/Core>
 
 namespace hierarch::ghc {
 
@@ -30,22 +30,24 @@ class AlphaSchedule {
   }
   /// HierarchySolver::setPriority: alpha_ij = a now (alpha_ji = 1 - a), any
   /// transition of the pair cancelled. False (nothing changed) on a bad argument.
-  bool setNow(int i, int j, double a, GeneralizedProjectors& projectors) {
+  bool setNow(int i, int j, double a, Eigen::MatrixXd& alpha) {
     if (!valid(i, j, a)) return false;
     cancel(i, j);
-    projectors.setAlpha(i, j, a);
-    if (i != j) projectors.setAlpha(j, i, 1.0 - a);
+    alpha(i, j) = a;
+    if (i != j) alpha(j, i) = 1.0 - a;
     return true;
   }
+  /// Cancels every transition (the whole matrix was set from outside).
+  void cancelAll() { std::fill(active_.begin(), active_.end(), 0); }
   /// HierarchySolver::scheduleTransition: from the current alpha_ij to a1
   /// over [t1, t2]. False (nothing changed) on a bad argument.
-  bool transition(int i, int j, double a1, double t1, double t2, const GeneralizedProjectors& projectors) {
+  bool transition(int i, int j, double a1, double t1, double t2, const Eigen::MatrixXd& alpha) {
     if (!valid(i, j, a1) || !(t2 > t1)) return false;
-    schedule(i, j, projectors.alpha(i, j), a1, t1, t2);
+    schedule(i, j, alpha(i, j), a1, t1, t2);
     return true;
   }
-  /// Writes the scheduled alphas at time t into the projectors.
-  void apply(double t, GeneralizedProjectors& projectors) {
+  /// Writes the scheduled alphas at time t into the task alpha matrix.
+  void apply(double t, Eigen::MatrixXd& alpha) {
     for (int i = 0; i < nt_; ++i)
       for (int j = 0; j < nt_; ++j) {
         const int k = i * nt_ + j;
@@ -53,8 +55,8 @@ class AlphaSchedule {
         double s = (t - t1_[k]) / (t2_[k] - t1_[k]);
         s = std::min(1.0, std::max(0.0, s));
         const double a = a0_[k] + (a1_[k] - a0_[k]) * (0.5 - 0.5 * std::cos(M_PI * s));
-        projectors.setAlpha(i, j, a);
-        if (i != j) projectors.setAlpha(j, i, 1.0 - a);
+        alpha(i, j) = a;
+        if (i != j) alpha(j, i) = 1.0 - a;
         if (t >= t2_[k]) active_[k] = 0;
       }
   }

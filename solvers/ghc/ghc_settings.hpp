@@ -25,7 +25,6 @@ inline Settings readSettings(const ConfigNode& config) {
   if (!(s.wrench_regularization > 0.0)) config.failAt("wrench_regularization", "must be positive");
   s.epsilon = config.get<double>("epsilon", 1e-9);
   if (!(s.epsilon > 0.0)) config.failAt("epsilon", "must be positive");
-  config.has("levels");  // the controller's priorities (read there)
   if (config.has("alpha")) s.alpha = readAlpha(config);
   return s;
 }

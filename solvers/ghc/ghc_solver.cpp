@@ -27,8 +27,17 @@
 // qdd'_k and so the residuals of the levels in between (docs/solvers.md).
 // Without such rows (no equation of motion) tau stays a variable.
 //
-// YAML (solver node): type: ghc
-//   levels:         strict levels (the controller's), giving alpha in {0, 1}
+// Levels. The motion tasks of one level share one variable (the level's
+// qdd'_L, stored in the block of its first task): their objectives form one
+// least-squares block, sum_{k in L} e_k |A_k,q qdd'_L - b_k|^2, exactly as
+// one level of HQP, and one projector P_L (from the first task's alphas to
+// the tasks outside the level) maps it. e_k = 1 - alpha_kk fades a task of a
+// shared level in or out (insertion, deletion); a task alone in its level
+// keeps the paper's alpha_kk inside its projector. The other tasks' blocks
+// carry no objective and no constraint column (zero by the regularisation).
+// The grouping follows the controller's levels at configure().
+//
+// YAML (block solver.ghc; the hierarchy is the top-level `levels`)
 //   alpha:          optional full nt x nt matrix, task order = config task order
 //                   (used at the first configure only; later set-ups, after
 //                   addTask/removeTask/setTaskLevel, use the levels)
@@ -38,10 +47,10 @@
 #include <limits>
 #include <string>
 
-#include "alpha_schedule.hpp"
 #include "generalized_projector.hpp"
 #include "ghc_settings.hpp"
 #include "priority_matrix.hpp"
+#include "task_priorities.hpp"
 #include "hierarch/problem/hierarchy_solver.hpp"
 #include "hierarch/registry/plugin_api.hpp"
 
@@ -81,11 +90,11 @@ class GhcSolver final : public HierarchySolver {
       }
     }
     projectors_.configure(nv_, dims);
-    schedule_.configure(nt_);
     const Eigen::MatrixXd alpha = ghc::initialAlpha(settings_.alpha, first_configure_, priorities, nt_, config_);
     first_configure_ = false;
-    for (int i = 0; i < nt_; ++i)
-      for (int j = 0; j < nt_; ++j) projectors_.setAlpha(i, j, alpha(i, j));
+    priorities_.configure(alpha);
+    groupLevels(tasks, priorities);
+    clearStatements(static_cast<int>(constraints.size()));
     J_ = Eigen::MatrixXd::Zero(std::max(rows, 1), nv_);
 
     n_eq_ = n_in_ = 0;
@@ -123,7 +132,8 @@ class GhcSolver final : public HierarchySolver {
       return;
     }
     // --- Projectors ----------------------------------------------------------
-    schedule_.apply(ctx.time, projectors_);
+    priorities_.advance(ctx.time);
+    feedProjectorAlphas();
     for (int k = 0; k < nt_; ++k)
       if (motion_[k] >= 0) J_.middleRows(projectors_.offset(k), tasks[k]->dimension()) = tasks[k]->matrix().leftCols(nv_);
     projectors_.compute(J_, settings_.epsilon);
@@ -154,10 +164,12 @@ class GhcSolver final : public HierarchySolver {
     for (int k = 0; k < nt_; ++k) {
       const Task& t = *tasks[k];
       if (motion_[k] >= 0) {
-        const int o = motion_[k] * nv_;
+        const int o = motion_[rep_[k]] * nv_;
+        const double e = group_size_[rep_[k]] > 1 ? 1.0 - priorities_.value(k, k) : 1.0;
+        if (!(e > 0.0)) continue;
         const auto Aq = t.matrix().leftCols(nv_);
-        H.block(o, o, nv_, nv_).noalias() += 2.0 * Aq.transpose() * Aq;
-        g.segment(o, nv_).noalias() -= 2.0 * Aq.transpose() * t.vector();
+        H.block(o, o, nv_, nv_).noalias() += (2.0 * e) * Aq.transpose() * Aq;
+        g.segment(o, nv_).noalias() -= (2.0 * e) * Aq.transpose() * t.vector();
       } else {
         addWrenchTask(t, eliminate, problem);
       }
@@ -183,8 +195,10 @@ class GhcSolver final : public HierarchySolver {
     qdd.setZero();
     for (int k = 0; k < nt_; ++k) {
       if (motion_[k] < 0) continue;
-      const auto u = result.x.segment(motion_[k] * nv_, nv_);
-      if (projectors_.isIdentity(k))
+      const auto u = result.x.segment(motion_[rep_[k]] * nv_, nv_);
+      if (rep_[k] != k)
+        ;  // the level's variable, added once (by its first task)
+      else if (projectors_.isIdentity(k))
         qdd += u;
       else
         qdd.noalias() += projectors_.P(k) * u;
@@ -210,13 +224,59 @@ class GhcSolver final : public HierarchySolver {
     }
   }
 
-  bool setPriority(int i, int j, double alpha) override { return schedule_.setNow(i, j, alpha, projectors_); }
+  bool setPriority(int i, int j, double alpha) override { return priorities_.setNow(i, j, alpha); }
+  bool setPriorities(const Eigen::MatrixXd& alpha) override { return priorities_.setAll(alpha); }
+  bool hasPriorityMatrix() const override { return true; }
+  double priority(int i, int j) const override { return priorities_.value(i, j); }
 
   bool scheduleTransition(int i, int j, double target, double t1, double t2) override {
-    return schedule_.transition(i, j, target, t1, t2, projectors_);
+    return priorities_.transition(i, j, target, t1, t2);
   }
 
  private:
+  // rep_[k]: the first motion task of task k's level (k itself when alone);
+  // group_size_[r]: the motion tasks of the level of r.
+  void groupLevels(const std::vector<Task*>& tasks, const Priorities& priorities) {
+    rep_.assign(nt_, -1);
+    group_size_.assign(nt_, 0);
+    for (const auto& level : priorities.levels) {
+      int first = -1;
+      for (const int k : level) {
+        if (tasks[k]->isWrenchTask()) continue;
+        if (first < 0) first = k;
+        rep_[k] = first;
+        ++group_size_[first];
+      }
+    }
+    for (int k = 0; k < nt_; ++k)
+      if (rep_[k] < 0) rep_[k] = k, group_size_[k] = tasks[k]->isWrenchTask() ? 0 : 1;
+  }
+
+  // The projectors' alphas from the task alphas: a level's projector (held
+  // at its first task) takes the alphas of its first task that is not
+  // deleted (alpha_kk < 1; a deleted task is projected into every other),
+  // blind to the level's own rows when the level is shared; the other tasks
+  // of a shared level get P = I (unused).
+  void feedProjectorAlphas() {
+    for (int i = 0; i < nt_; ++i) {
+      int source = i;
+      if (motion_[i] >= 0 && rep_[i] == i && group_size_[i] > 1)
+        for (int k = 0; k < nt_; ++k)
+          if (rep_[k] == i && priorities_.value(k, k) < 1.0) {
+            source = k;
+            break;
+          }
+      for (int j = 0; j < nt_; ++j) {
+        double a = 0.0;
+        if (motion_[i] >= 0 && rep_[i] == i) {
+          const bool own_level = rep_[j] == i && (j != i || group_size_[i] > 1);
+          a = own_level ? 0.0 : priorities_.value(source, j);
+        }
+        projectors_.setAlpha(i, j, a);
+      }
+    }
+  }
+
   // Finds, for every actuated torque tau_a, an equality row in which tau_a is
   // the only torque with a non-zero coefficient (the first such row), and
   // fills tau = t0 + T [qdd; w] from them. False when some tau_a has none.
@@ -298,7 +358,9 @@ class GhcSolver final : public HierarchySolver {
     for (int k = 0; k < nt_; ++k) {
       if (motion_[k] < 0) continue;
       auto block = A.middleCols(motion_[k] * nv_, nv_);
-      if (projectors_.isIdentity(k))
+      if (rep_[k] != k)
+        block.setZero();  // shares its level's variable
+      else if (projectors_.isIdentity(k))
         block = Cq;
       else
         block.noalias() = Cq * projectors_.P(k);
@@ -313,7 +375,8 @@ class GhcSolver final : public HierarchySolver {
   bool first_configure_ = true, configured_ = false;
   std::vector<int> motion_;  // task -> motion index (its qdd' block), -1 for wrench tasks
   ghc::GeneralizedProjectors projectors_;
-  ghc::AlphaSchedule schedule_;
+  ghc::TaskPriorities priorities_;
+  std::vector<int> rep_, group_size_;
   Eigen::MatrixXd J_, C_eq_, C_in_;      // rows over x = [qdd | tau | w]
   Eigen::MatrixXd Cr_eq_, Cr_in_;        // the same with tau substituted, over [qdd | w]
   Eigen::MatrixXd T_;                    // tau = t0 + T [qdd; w]

@@ -34,10 +34,10 @@
 #include <cmath>
 #include <string>
 
-#include "../ghc/alpha_schedule.hpp"
 #include "../ghc/generalized_projector.hpp"
 #include "../ghc/ghc_settings.hpp"
 #include "../ghc/priority_matrix.hpp"
+#include "../ghc/task_priorities.hpp"
 #include "hierarch/model.hpp"
 #include "hierarch/problem/hierarchy_solver.hpp"
 #include "hierarch/registry/plugin_api.hpp"
@@ -73,6 +73,7 @@ class GhcQuasiStaticSolver final : public HierarchySolver {
   void configure(const std::vector<Task*>& tasks, const Priorities& priorities,
                  const std::vector<Constraint*>& constraints) override {
     nt_ = static_cast<int>(tasks.size());
+    stateUnenforced(constraints);
     offset_.assign(nt_, -1);
     std::vector<int> dims(nt_, 0);
     int rows = 0;
@@ -80,11 +81,11 @@ class GhcQuasiStaticSolver final : public HierarchySolver {
       if (!tasks[k]->isWrenchTask()) offset_[k] = rows, dims[k] = tasks[k]->dimension(), rows += dims[k];
     nr_ = rows;
     projectors_.configure(nv_, dims);
-    schedule_.configure(nt_);
     const Eigen::MatrixXd alpha = ghc::initialAlpha(settings_.alpha, first_configure_, priorities, nt_, config_);
     first_configure_ = false;
     for (int i = 0; i < nt_; ++i)
       for (int j = 0; j < nt_; ++j) projectors_.setAlpha(i, j, alpha(i, j));
+    priorities_.configure(alpha);
     J_ = Eigen::MatrixXd::Zero(std::max(nr_, 1), nv_);
     target_ = Eigen::VectorXd::Zero(std::max(nr_, 1));
     nz_ = nr_ + nw_;
@@ -117,7 +118,9 @@ class GhcQuasiStaticSolver final : public HierarchySolver {
       else  // a non-PD task on qdd: its rows, no desired wrench
         target_.segment(offset_[k], d).setZero();
     }
-    schedule_.apply(ctx.time, projectors_);
+    priorities_.advance(ctx.time);
+    for (int i = 0; i < nt_; ++i)
+      for (int j = 0; j < nt_; ++j) projectors_.setAlpha(i, j, priorities_.value(i, j));
     projectors_.compute(J_, settings_.epsilon);
 
     // --- F(z) = G z + g --------------------------------------------------------
@@ -159,8 +162,7 @@ class GhcQuasiStaticSolver final : public HierarchySolver {
     // --- Constraints without qdd, tau = F_a(z) -------------------------------------
     int row = 0;
     for (const Constraint* c : constraints) {
-      const bool on_qdd = (c->numEqualities() > 0 && c->equalityMatrix().leftCols(nv_).cwiseAbs().maxCoeff() > 0.0) ||
-                          (c->numInequalities() > 0 && c->inequalityMatrix().leftCols(nv_).cwiseAbs().maxCoeff() > 0.0);
+      const bool on_qdd = actsOnAccelerations(*c);
       for (int e = 0; e < c->numEqualities(); ++e, ++row) {
         if (on_qdd) {
           skipRow(row);
@@ -197,13 +199,37 @@ class GhcQuasiStaticSolver final : public HierarchySolver {
     out.x.head(nv_) = force_;
   }
 
-  bool setPriority(int i, int j, double alpha) override { return schedule_.setNow(i, j, alpha, projectors_); }
+  bool setPriority(int i, int j, double alpha) override { return priorities_.setNow(i, j, alpha); }
+  bool setPriorities(const Eigen::MatrixXd& alpha) override { return priorities_.setAll(alpha); }
+  bool hasPriorityMatrix() const override { return true; }
+  double priority(int i, int j) const override { return priorities_.value(i, j); }
 
   bool scheduleTransition(int i, int j, double target, double t1, double t2) override {
-    return schedule_.transition(i, j, target, t1, t2, projectors_);
+    return priorities_.transition(i, j, target, t1, t2);
   }
 
  private:
+  // The constraints whose rows involve qdd are left out (the quasi-static
+  // formulation has no accelerations): said once, and their inequalities
+  // checked by the Controller.
+  void stateUnenforced(const std::vector<Constraint*>& constraints) {
+    clearStatements(static_cast<int>(constraints.size()));
+    std::string names;
+    for (std::size_t i = 0; i < constraints.size(); ++i) {
+      const Constraint* c = constraints[i];
+      if (!actsOnAccelerations(*c) || std::string(c->type()) == "equation-of-motion") continue;
+      names += (names.empty() ? "'" : ", '") + c->name() + "'";
+      if (c->numInequalities() > 0) markUnenforced(static_cast<int>(i));
+    }
+    if (!names.empty())
+      warn("ghc-quasistatic leaves out the acceleration-level constraints " + names +
+           " (the quasi-static formulation has no joint accelerations); their limits are checked, not enforced");
+  }
+  bool actsOnAccelerations(const Constraint& c) const {
+    return (c.numEqualities() > 0 && c.equalityMatrix().leftCols(nv_).cwiseAbs().maxCoeff() > 0.0) ||
+           (c.numInequalities() > 0 && c.inequalityMatrix().leftCols(nv_).cwiseAbs().maxCoeff() > 0.0);
+  }
+
   void skipRow(int row) {
     problem_.A.row(row).setZero();
     problem_.l[row] = -std::numeric_limits<double>::infinity();
@@ -236,7 +262,7 @@ class GhcQuasiStaticSolver final : public HierarchySolver {
   bool first_configure_ = true, configured_ = false;
   std::vector<int> offset_;  // task -> first row of its wrench in z, -1 for wrench tasks
   ghc::GeneralizedProjectors projectors_;
-  ghc::AlphaSchedule schedule_;
+  ghc::TaskPriorities priorities_;
   Eigen::MatrixXd J_, G_, Jc_;
   Matrix6X contact_jacobian_;
   Eigen::VectorXd target_, force_;

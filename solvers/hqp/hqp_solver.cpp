@@ -68,7 +68,6 @@ class HqpSolver final : public HierarchySolver {
     if (!(rank_tolerance_ > 0.0)) setup.config.failAt("rank_tolerance", "must be positive");
     refinement_steps_ = setup.config.get<int>("refinement_steps", 3);
     if (refinement_steps_ < 0) setup.config.failAt("refinement_steps", "must be >= 0");
-    setup.config.has("levels");  // read by the controller into Priorities
   }
 
   const char* type() const override { return "hqp"; }

@@ -63,8 +63,6 @@ class TsidSolver final : public HierarchySolver {
   explicit TsidSolver(const SolverSetup& setup) : layout_(setup.layout) {
     rank_tolerance_ = setup.config.get<double>("rank_tolerance", 1e-9);
     if (!(rank_tolerance_ > 0.0)) setup.config.failAt("rank_tolerance", "must be positive");
-    setup.config.has("levels");
-    setup.config.has("regularization");  // accepted (other solvers' key), unused
     nv_ = layout_.nv(), na_ = layout_.numActuated(), nw_ = layout_.numWrenches();
     nx_ = layout_.size(), ny_ = nv_ + nw_;
     readDistribution(setup);
@@ -86,6 +84,7 @@ class TsidSolver final : public HierarchySolver {
       }
     }
     if (eom_ < 0) throw ConfigError("solver 'tsid' needs an 'equation-of-motion' constraint (it computes tau from it)");
+    stateUnenforced(constraints);
     com_task_ = -1;
     if (mode_ != Distribution::None) {
       for (std::size_t t = 0; t < tasks.size() && com_task_ < 0; ++t)
@@ -263,6 +262,21 @@ class TsidSolver final : public HierarchySolver {
   }
 
   enum class Distribution { None, Momentum, MinTorque };
+
+  // The recursion has no inequalities: every constraint's inequality rows
+  // are left out, said once, and checked by the Controller.
+  void stateUnenforced(const std::vector<Constraint*>& constraints) {
+    clearStatements(static_cast<int>(constraints.size()));
+    std::string names;
+    for (std::size_t i = 0; i < constraints.size(); ++i) {
+      if (constraints[i]->numInequalities() == 0) continue;
+      names += (names.empty() ? "'" : ", '") + constraints[i]->name() + "'";
+      markUnenforced(static_cast<int>(i));
+    }
+    if (!names.empty())
+      warn("tsid enforces no inequality: the limits of " + names +
+           " are checked, not enforced (its force distribution has its own friction and CoP bounds: solver.tsid)");
+  }
 
   void readDistribution(const SolverSetup& setup) {
     const ConfigNode& c = setup.config;

@@ -3,8 +3,8 @@
 // with the task weights read at every step, so that changing a weight over
 // time gives a smooth transition between behaviours.
 //
-// YAML (solver node): type: weighted, regularization: w_r (default 1e-6, > 0),
-//                     levels: optional, ignored by this solver.
+// YAML (block solver.weighted): regularization: w_r (default 1e-6, > 0).
+// The top-level `levels` are not used (a warning says so).
 #include "hierarch/problem/hierarchy_solver.hpp"
 #include "hierarch/registry/plugin_api.hpp"
 
@@ -13,16 +13,21 @@ namespace {
 
 class WeightedSolver final : public HierarchySolver {
  public:
-  explicit WeightedSolver(const SolverSetup& setup) : nx_(setup.layout.size()), make_qp_(setup.make_qp) {
+  explicit WeightedSolver(const SolverSetup& setup)
+      : nx_(setup.layout.size()), levels_given_(setup.levels_given), make_qp_(setup.make_qp) {
     regularization_ = setup.config.get<double>("regularization", 1e-6);
     if (!(regularization_ > 0.0)) setup.config.failAt("regularization", "must be positive (it keeps the QP strictly convex)");
-    setup.config.has("levels");  // accepted: the same stack runs under every solver
     qp_ = make_qp_();
   }
 
   const char* type() const override { return "weighted"; }
 
-  void configure(const std::vector<Task*>&, const Priorities&, const std::vector<Constraint*>& constraints) override {
+  void configure(const std::vector<Task*>&, const Priorities& priorities,
+                 const std::vector<Constraint*>& constraints) override {
+    clearStatements(static_cast<int>(constraints.size()));
+    if (levels_given_ && priorities.numLevels() > 1)
+      warn("weighted has no strict levels: the " + std::to_string(priorities.numLevels()) +
+           " levels are not used, each task counts with its `weight`");
     int n_eq = 0, n_in = 0;
     for (const Constraint* c : constraints) n_eq += c->numEqualities(), n_in += c->numInequalities();
     problem_.resize(nx_, n_eq, n_in);
@@ -62,6 +67,7 @@ class WeightedSolver final : public HierarchySolver {
 
  private:
   int nx_;
+  bool levels_given_ = false;
   double regularization_ = 1e-6;
   std::function<std::unique_ptr<QpBackend>()> make_qp_;
   std::unique_ptr<QpBackend> qp_;

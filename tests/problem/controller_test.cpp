@@ -16,7 +16,7 @@ std::string kukaConfig(const std::string& tasks, const std::string& constraints,
          "control_period: 0.001\n"
          "initial_state: {joints: {lwr_joint_2: 0.6, lwr_joint_4: -1.2, lwr_joint_6: 0.5}}\n" +
          extra + "tasks:\n" + tasks + "constraints:\n" + constraints + "solver: {type: " + solver +
-         ", regularization: 1.0e-6}\n";
+         ", " + solver + ": {regularization: 1.0e-6}}\n";
 }
 
 const std::string kReachTasks =
@@ -184,9 +184,8 @@ TEST(Controller, ConfigurationErrorsNameFileLineAndKey) {
   bad_period.replace(bad_period.find("control_period: 0.001"), 21, "control_period: -1");
   m = errorOf(bad_period);
   EXPECT_NE(m.find("test.yaml:2: key 'control_period': must be positive"), std::string::npos) << m;
-  m = errorOf(kukaConfig(good_tasks, eom).replace(kukaConfig(good_tasks, eom).find("solver: {type: weighted"), 23,
-                                                  "solver: {levels: [[ef]], type: weighted"));
-  EXPECT_NE(m.find("unknown task 'ef' (did you mean 'ee'?)"), std::string::npos) << m;
+  m = errorOf("levels: [[ef]]\n" + kukaConfig(good_tasks, eom));
+  EXPECT_NE(m.find("test.yaml:1: key 'levels': unknown task 'ef' (did you mean 'ee'?)"), std::string::npos) << m;
   m = errorOf("robot: [1, 2\n");
   EXPECT_NE(m.find("test.yaml:"), std::string::npos) << m;
   EXPECT_NE(m.find("YAML syntax error"), std::string::npos) << m;

@@ -24,7 +24,7 @@ std::unique_ptr<Controller> build(const std::string& yaml) {
 std::string kuka(const std::string& tasks, const std::string& levels, const std::string& constraints) {
   return "robot: {urdf: " + test::projectModel("kuka_lwr4") + ", base: fixed}\ntasks:\n" + tasks +
          "constraints:\n  - {name: dynamics, type: equation-of-motion}\n" + constraints +
-         "solver: {type: ghc-quasistatic, regularization: 1.0e-8, levels: " + levels + "}\n";
+         "levels: " + levels + "\nsolver: {type: ghc-quasistatic, ghc-quasistatic: {regularization: 1.0e-8}}\n";
 }
 
 RobotState randomState(const Controller& c, std::mt19937& gen, int first_joint, double spread) {
@@ -150,7 +150,7 @@ TEST(GhcQuasiStatic, HumanoidRootIsInStaticEquilibriumWithinBounds) {
       "  - {name: lc, type: cop, contact: left_foot, x: [-0.07, 0.07], y: [-0.03, 0.03]}\n"
       "  - {name: rc, type: cop, contact: right_foot, x: [-0.07, 0.07], y: [-0.03, 0.03]}\n"
       "  - {name: torques, type: torque-limits, limit: 40}\n"
-      "solver: {type: ghc-quasistatic, regularization: 1.0e-8}\n";
+      "solver: {type: ghc-quasistatic, ghc-quasistatic: {regularization: 1.0e-8}}\n";
   auto c = build(yaml);
   const Model& m = c->model();
   const VariableLayout& layout = c->layout();
@@ -200,7 +200,8 @@ TEST(GhcQuasiStatic, WrenchRegularizationWeighsTheContactWrenches) {
            "  - {name: dynamics, type: equation-of-motion}\n"
            "  - {name: left_foot, type: contact, frame: l_sole, contact_type: planar}\n"
            "  - {name: right_foot, type: contact, frame: r_sole, contact_type: planar}\n"
-           "solver: {type: ghc-quasistatic, levels: [[com], [posture]], regularization: 1.0e-6" + extra + "}\n";
+           "levels: [[com], [posture]]\n"
+           "solver: {type: ghc-quasistatic, ghc-quasistatic: {regularization: 1.0e-6" + extra + "}}\n";
   };
   struct Push {
     Eigen::Vector2d contacts, desired;

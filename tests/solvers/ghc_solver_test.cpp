@@ -81,7 +81,8 @@ std::unique_ptr<Controller> build(const Robot& r, const std::vector<int>& tasks,
   std::ostringstream reg;
   reg.precision(17);
   reg << regularization;
-  yaml += "solver: {type: " + solver + ", levels: [" + levels + "], regularization: " + reg.str() + extra_solver + "}\n";
+  yaml += "levels: [" + levels + "]\n";
+  yaml += "solver: {type: " + solver + ", " + solver + ": {regularization: " + reg.str() + extra_solver + "}}\n";
   return Controller::fromConfig(ConfigNode::loadString(yaml, "test.yaml"));
 }
 
@@ -392,8 +393,9 @@ std::unique_ptr<Controller> standingHumanoid(const std::string& wrench_regulariz
     << "  - {name: right_foot, type: contact, frame: r_sole, contact_type: planar}\n"
     << "  - {name: left_friction, type: friction-cone, contact: left_foot, mu: 0.6, facets: 4}\n"
     << "  - {name: right_friction, type: friction-cone, contact: right_foot, mu: 0.6, facets: 4}\n"
-    << "solver: {type: ghc, levels: [[com], [rh, lh], [rh_ori], [posture]], regularization: 1.0e-6"
-    << wrench_regularization << "}\n";
+    << "levels: [[com], [rh, lh], [rh_ori], [posture]]\n"
+    << "solver: {type: ghc, ghc: {regularization: 1.0e-6"
+    << wrench_regularization << "}}\n";
   return Controller::fromConfig(ConfigNode::loadString(y.str(), "standing.yaml"));
 }
 

@@ -101,10 +101,10 @@ std::string makeYaml(const ProblemSpec& spec, Random& rnd, int& num_tasks, int n
     y << "  - {name: left_foot, type: contact, frame: l_sole, contact_type: planar}\n"
          "  - {name: right_foot, type: contact, frame: r_sole, contact_type: planar}\n";
   y << spec.constraints;
-  y << "solver: {type: " << spec.solver << ", levels: [";
+  y << "levels: [";
   for (std::size_t i = 0; i < names.size(); ++i) y << (i ? ", " : "") << "[" << names[i] << "]";
-  y << "]";
-  if (spec.solver != "tsid") y << ", regularization: " << spec.regularization;
+  y << "]\nsolver: {type: " << spec.solver;
+  if (spec.solver != "tsid") y << ", " << spec.solver << ": {regularization: " << spec.regularization << "}";
   y << "}\nqp: {type: active-set, max_iterations: 2000" << (spec.warm_start ? "" : ", warm_start: false") << "}\n";
   num_tasks = static_cast<int>(names.size());
   return y.str();
@@ -546,17 +546,21 @@ TEST(Hqp, BarelySeenDirectionsNeverMakeALevelQpInvalid) {
   }
 }
 
-// A non-finite target is reported as such, not passed to a level QP.
-TEST(Hqp, NonFiniteTaskRowsAreReportedBeforeAnyQp) {
+// Non-finite task inputs are refused where they enter (a weight, a target),
+// so a level QP never sees them; the controller keeps solving.
+TEST(Hqp, NonFiniteTaskInputsAreRefusedBeforeAnyQp) {
   Random rnd(32);
   ProblemSpec spec;
   int num_tasks = 0;
   auto c = Controller::fromConfig(ConfigNode::loadString(makeYaml(spec, rnd, num_tasks, 1), "nan.yaml"));
   const RobotState s = randomState(*c, false, rnd);
-  c->setTaskWeight("posture", INFINITY);
+  EXPECT_THROW(c->setTaskWeight("posture", INFINITY), ConfigError);
+  VectorX target = c->task("c0").target();
+  target[0] = INFINITY;
+  EXPECT_FALSE(c->task("c0").setTarget(target));
   const Command& cmd = c->update(s, 0.0);
-  EXPECT_NE(cmd.status, SolveStatus::Optimal);
-  EXPECT_EQ(cmd.message.find("invalid-input"), std::string::npos) << cmd.message;
+  EXPECT_EQ(cmd.status, SolveStatus::Optimal) << cmd.message;
+  EXPECT_TRUE(cmd.tau.allFinite());
 }
 
 // --- TSID equals HQP level by level ------------------------------------------
@@ -606,10 +610,9 @@ TEST(Weighted, TopResidualFallsMonotonicallyTowardsHqpAsTheWeightRatioGrows) {
       int num_tasks = 0;
       const std::string yaml = makeYaml(spec, rnd, num_tasks, 1);  // [c0] above [posture]
       auto weighted = Controller::fromConfig(ConfigNode::loadString(yaml, "w.yaml"));
-      // HQP with its own (tiny, relative) damping: the weighted solver needs 1e-6 to stay well conditioned at ratio 1e6.
-      std::string hqp_yaml = yaml;
-      const std::size_t at = hqp_yaml.find("regularization: ");
-      hqp_yaml.replace(at, hqp_yaml.find('}', at) - at, "regularization: 1.0e-9");
+      // HQP with its own (tiny, relative) damping, the default of its block (the file has only
+      // solver.weighted): the weighted solver needs 1e-6 to stay well conditioned at ratio 1e6.
+      const std::string hqp_yaml = yaml;
       auto hqp = Controller::fromConfig(ConfigNode::loadString(hqp_yaml, "w.yaml"), {"hqp", ""});
       const RobotState s = randomState(*weighted, m.humanoid, rnd);
       const Command& hqp_cmd = hqp->update(s, 0.0);

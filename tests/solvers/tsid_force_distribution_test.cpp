@@ -33,10 +33,11 @@ std::string yaml(const std::string& distribution, const std::string& extra = "",
     << "  - {name: posture, type: posture, kp: 10, kd: 6}\n"
     << "constraints:\n"
     << kFeet
-    << "solver: {type: tsid, levels: [[com], [posture]], force_distribution: " << distribution
+    << "levels: [[com], [posture]]\n"
+    << "solver: {type: tsid, tsid: {force_distribution: " << distribution
     << ", angular_momentum_gain: 2" << extra;
   if (!contacts.empty()) y << ", contacts: " << contacts;
-  y << "}\nqp: {type: active-set}\n";
+  y << "}}\nqp: {type: active-set}\n";
   return y.str();
 }
 
@@ -237,8 +238,9 @@ std::string armsYaml(bool arms, const std::string& distribution = "momentum", co
     << kFeet
     << "  - {name: r_arm, type: contact, frame: r_forearm, contact_type: point, enabled: " << (arms ? "true" : "false") << "}\n"
     << "  - {name: l_arm, type: contact, frame: l_forearm, contact_type: point, enabled: " << (arms ? "true" : "false") << "}\n"
-    << "solver: {type: tsid, levels: [[r_force, l_force, com], [posture]], force_distribution: " << distribution
-    << ", angular_momentum_gain: 2}\nqp: {type: active-set}\n";
+    << "levels: [[r_force, l_force, com], [posture]]\n"
+    << "solver: {type: tsid, tsid: {force_distribution: " << distribution
+    << ", angular_momentum_gain: 2}}\nqp: {type: active-set}\n";
   return y.str();
 }
 

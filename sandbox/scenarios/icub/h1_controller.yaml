@@ -148,7 +148,8 @@ constraints:
   - name: torques
     type: torque-limits
 
+levels: [[com], [rh_pos, lh_pos], [rh_force, lh_force], [rh_ori, lh_ori, head], [posture, lf_wrench, rf_wrench]]
 solver:
   type: ghc-quasistatic
-  levels: [[com], [rh_pos, lh_pos], [rh_force, lh_force], [rh_ori, lh_ori, head], [posture, lf_wrench, rf_wrench]]
-  regularization: 1.0e-6
+  ghc-quasistatic:
+    regularization: 1.0e-6

@@ -109,17 +109,18 @@ constraints:
     enabled: false
     kd: 20
 
+levels: [[r_arm_force, l_arm_force, com], [r_arm, l_arm], [posture]]
 solver:
   type: tsid
-  levels: [[r_arm_force, l_arm_force, com], [r_arm, l_arm], [posture]]
-  rank_tolerance: 1.0e-6
-  force_distribution: momentum
-  # Hdot*_angular = -K_w L - K_i int L dt: the integral of the angular momentum against the
-  # unstable zero dynamics of damping alone (docs/solvers.md, "Zero dynamics"). K_w 10 as
-  # humanoid32; K_I 6 instead of its 3. Measured over 20 s with K_w 10 (posture error at 5 / 10 /
-  # 20 s): K_I 3: 0.31 / 0.42 / 0.51 rad, still growing (the neck pitch drifts to 0.34 rad);
-  # K_I 4, 6, 8, 10, 15: flat at 0.32, 0.26, 0.28, 0.24, 0.23 from 5 s on; K_I 20: 0.34 / 0.52 /
-  # 0.83, growing. K_w 5 with K_I 6 grows (0.41 / 0.59 / 0.91); K_w 20 with K_I 6 is flat (0.26).
-  angular_momentum_gain: 10
-  angular_momentum_integral_gain: 6
-  moment_weight: 1.0e4
+  tsid:
+    rank_tolerance: 1.0e-6
+    force_distribution: momentum
+    # Hdot*_angular = -K_w L - K_i int L dt: the integral of the angular momentum against the
+    # unstable zero dynamics of damping alone (docs/solvers.md, "Zero dynamics"). K_w 10 as
+    # humanoid32; K_I 6 instead of its 3. Measured over 20 s with K_w 10 (posture error at 5 / 10 /
+    # 20 s): K_I 3: 0.31 / 0.42 / 0.51 rad, still growing (the neck pitch drifts to 0.34 rad);
+    # K_I 4, 6, 8, 10, 15: flat at 0.32, 0.26, 0.28, 0.24, 0.23 from 5 s on; K_I 20: 0.34 / 0.52 /
+    # 0.83, growing. K_w 5 with K_I 6 grows (0.41 / 0.59 / 0.91); K_w 20 with K_I 6 is flat (0.26).
+    angular_momentum_gain: 10
+    angular_momentum_integral_gain: 6
+    moment_weight: 1.0e4

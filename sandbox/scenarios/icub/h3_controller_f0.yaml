@@ -46,9 +46,10 @@ constraints:
     frame: r_sole
     contact_type: planar
 
+levels: [[com], [posture]]
 solver:
   type: tsid
-  levels: [[com], [posture]]
-  force_distribution: momentum
-  angular_momentum_gain: 2.0
-  moment_weight: 1.0e4
+  tsid:
+    force_distribution: momentum
+    angular_momentum_gain: 2.0
+    moment_weight: 1.0e4

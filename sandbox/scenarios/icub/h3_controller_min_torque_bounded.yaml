@@ -47,14 +47,15 @@ constraints:
     frame: r_sole
     contact_type: planar
 
+levels: [[com], [posture]]
 solver:
   type: tsid
-  levels: [[com], [posture]]
-  force_distribution: min-torque
-  friction: 1.0
-  max_moment_x: 4.0
-  contacts:
-    left_foot: {cop_x: [-0.0535, 0.1065], cop_y: [-0.031, 0.041]}
-    right_foot: {cop_x: [-0.0535, 0.1065], cop_y: [-0.041, 0.031]}
-  angular_momentum_gain: 2.0
-  moment_weight: 1.0e4
+  tsid:
+    force_distribution: min-torque
+    friction: 1.0
+    max_moment_x: 4.0
+    contacts:
+      left_foot: {cop_x: [-0.0535, 0.1065], cop_y: [-0.031, 0.041]}
+      right_foot: {cop_x: [-0.0535, 0.1065], cop_y: [-0.041, 0.031]}
+    angular_momentum_gain: 2.0
+    moment_weight: 1.0e4

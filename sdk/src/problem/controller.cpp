@@ -1,5 +1,6 @@
 #include "hierarch/problem/controller.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -8,6 +9,7 @@
 #include "hierarch/config/closest_name.hpp"
 #include "hierarch/model.hpp"
 #include "hierarch/problem/robot_state_reader.hpp"
+#include "hierarch/problem/stack_config.hpp"
 
 namespace hierarch {
 namespace {
@@ -19,6 +21,10 @@ std::vector<std::string> taskNames(const std::vector<std::unique_ptr<Task>>& tas
 }
 
 bool allFinite(const VectorX& x) { return x.allFinite(); }
+
+bool contains(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
 
 UrdfModelOptions::Base parseBase(const ConfigNode& robot) {
   const std::string base = robot.get<std::string>("base", "auto");
@@ -95,6 +101,7 @@ std::unique_ptr<Controller> Controller::fromConfig(const ConfigNode& config, con
       named.failAt("type", e.what());
     }
     named.checkNoUnknownKeys();
+    c->constraint_configs_.push_back(named);
     for (const ContactDeclaration& d : c->constraints_.back()->declaredContacts()) {
       for (const ContactDeclaration& other : contacts)
         if (other.name == d.name) named.fail("contact '" + d.name + "' is declared twice");
@@ -108,56 +115,67 @@ std::unique_ptr<Controller> Controller::fromConfig(const ConfigNode& config, con
   for (const ConfigNode& node : config.sequence("tasks", "task")) c->addTask(node, -1);
   if (c->tasks_.empty()) config.fail("no task: add at least one under 'tasks'");
 
-  // --- Priorities and solver -----------------------------------------------
-  const ConfigNode solver = config.child("solver", "solver");
-  if (!solver.valid()) config.fail("missing required key 'solver'");
-  c->priorities_.levels.clear();
-  if (solver.has("levels")) {
-    const YAML::Node levels = solver.child("levels").yaml();
-    if (!levels.IsSequence()) solver.failAt("levels", "expected a list of lists of task names");
-    std::vector<bool> placed(c->tasks_.size(), false);
-    for (const YAML::Node& level : levels) {
-      std::vector<int> indices;
-      const YAML::Node names = level.IsSequence() ? level : YAML::Node(std::vector<YAML::Node>{level});
-      for (const YAML::Node& n : names) {
-        const std::string name = n.as<std::string>();
-        const int index = c->taskIndex(name);
-        if (index < 0)
-          solver.failAt("levels", "unknown task '" + name + "'" + closestNameSuffix(name, taskNames(c->tasks_)));
-        if (placed[index]) solver.failAt("levels", "task '" + name + "' appears twice");
-        placed[index] = true;
-        indices.push_back(index);
-      }
-      c->priorities_.levels.push_back(indices);
-    }
-    for (std::size_t i = 0; i < placed.size(); ++i)
-      if (!placed[i]) solver.failAt("levels", "task '" + c->tasks_[i]->name() + "' is in no level");
-  } else {
-    for (int i = 0; i < c->numTasks(); ++i) c->priorities_.levels.push_back({i});
-  }
+  c->readSolver(config, overrides);
+  config.checkNoUnknownKeys();
+  c->configureSolver();
+  return c;
+}
+
+void Controller::readSolver(const ConfigNode& config, const ControllerOverrides& overrides) {
+  bool levels_given = false;
+  priorities_ = readLevels(config, taskNames(tasks_), levels_given);
 
   const ConfigNode qp = config.child("qp", "qp");
   const std::string configured_qp = qp.get<std::string>("type", "active-set");
   const std::string qp_type = !overrides.qp.empty() ? overrides.qp : configured_qp;
+  PluginRegistry& registry = *registry_;
+  auto unknown_override = [](const char* what, const std::string& type, const std::vector<std::string>& known) {
+    std::string list;
+    for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+    return ConfigError(std::string(what) + ": unknown " + (what[2] == 's' ? "solver" : "QP backend") + " type '" +
+                       type + "'" + closestNameSuffix(type, known) + "; known types: " + list);
+  };
+  if (!overrides.qp.empty() && !contains(registry.qpBackendTypes(), overrides.qp))
+    throw unknown_override("--qp", overrides.qp, registry.qpBackendTypes());
   try {
     registry.createQpBackend(qp_type, qp);  // fail early on an unknown type or bad option
   } catch (const RegistryError& e) {
     qp.failAt("type", e.what());
   }
   qp.checkNoUnknownKeys();
+
+  const ConfigNode solver = config.child("solver", "solver");
+  if (!solver.valid()) config.fail("missing required key 'solver' (`solver: {type: hqp}`; docs/config.md)");
+  const std::vector<std::string> solver_types = registry.solverTypes();
+  const std::vector<std::string> blocks = checkSolverNode(solver, solver_types);
   const std::string configured_solver = solver.get<std::string>("type");
+  if (!overrides.solver.empty() && !contains(solver_types, overrides.solver))
+    throw unknown_override("--solver", overrides.solver, solver_types);
   const std::string solver_type = !overrides.solver.empty() ? overrides.solver : configured_solver;
   PluginRegistry* reg = &registry;
-  SolverSetup setup{c->model_, c->layout_, solver, dt, [reg, qp_type, qp]() { return reg->createQpBackend(qp_type, qp); }};
+  auto make_qp = [reg, qp_type, qp]() { return reg->createQpBackend(qp_type, qp); };
+  // Every block is checked by its own solver (options and unknown keys), so
+  // a mistake in a block another run will use is reported now.
+  for (const std::string& block : blocks) {
+    if (block == solver_type) continue;
+    const ConfigNode options = solverOptions(solver, block);
+    SolverSetup check{model_, layout_, options, dt_, make_qp, levels_given};
+    try {
+      registry.createSolver(block, check);
+    } catch (const RegistryError& e) {
+      solver.failAt(block, e.what());
+    }
+    options.checkNoUnknownKeys();
+  }
+  const ConfigNode options = solverOptions(solver, solver_type);
+  SolverSetup setup{model_, layout_, options, dt_, make_qp, levels_given};
   try {
-    c->solver_ = registry.createSolver(solver_type, setup);
+    solver_ = registry.createSolver(solver_type, setup);
   } catch (const RegistryError& e) {
     solver.failAt("type", e.what());
   }
+  options.checkNoUnknownKeys();
   solver.checkNoUnknownKeys();
-  config.checkNoUnknownKeys();
-  c->configureSolver();
-  return c;
 }
 
 void Controller::addTask(const ConfigNode& node, int level) {
@@ -174,9 +192,20 @@ void Controller::addTask(const ConfigNode& node, int level) {
     named.fail(e.what());
   }
   named.checkNoUnknownKeys();
-  if (level >= 0) {
-    if (level >= priorities_.numLevels()) priorities_.levels.resize(level + 1);
-    priorities_.levels[level].push_back(numTasks() - 1);
+  task_configs_.push_back(named);
+  weight_ramps_.push_back(ScalarRamp{});
+  target_ramps_.push_back(TargetRamp{});
+  deleted_.push_back(0);
+  active_weight_.push_back(tasks_.back()->weight());
+  if (solver_) {  // run time: a new task joins `level` (or a new lowest level)
+    if (level < 0 || level >= priorities_.numLevels()) {
+      priorities_.levels.push_back({numTasks() - 1});
+    } else {
+      priorities_.levels[level].push_back(numTasks() - 1);
+    }
+    std::vector<int> keep(static_cast<std::size_t>(numTasks() - 1));
+    for (int k = 0; k < numTasks() - 1; ++k) keep[k] = k;
+    alphas_.remap(keep, PrioritySchedule::strictAlphas(priorities_, deleted_, numTasks()));
     configureSolver();
   }
 }
@@ -185,6 +214,13 @@ void Controller::removeTask(const std::string& name) {
   const int index = taskIndex(name);
   if (index < 0) throw ConfigError("no task '" + name + "'" + closestNameSuffix(name, taskNames(tasks_)));
   tasks_.erase(tasks_.begin() + index);
+  task_configs_.erase(task_configs_.begin() + index);
+  weight_ramps_.erase(weight_ramps_.begin() + index);
+  target_ramps_.erase(target_ramps_.begin() + index);
+  deleted_.erase(deleted_.begin() + index);
+  active_weight_.erase(active_weight_.begin() + index);
+  std::vector<int> keep(static_cast<std::size_t>(numTasks() + 1));
+  for (int k = 0; k <= numTasks(); ++k) keep[k] = k < index ? k : k == index ? -1 : k - 1;
   for (auto& level : priorities_.levels) {
     level.erase(std::remove(level.begin(), level.end(), index), level.end());
     for (int& t : level)
@@ -193,6 +229,7 @@ void Controller::removeTask(const std::string& name) {
   priorities_.levels.erase(std::remove_if(priorities_.levels.begin(), priorities_.levels.end(),
                                           [](const std::vector<int>& l) { return l.empty(); }),
                            priorities_.levels.end());
+  alphas_.remap(keep, PrioritySchedule::strictAlphas(priorities_, deleted_, numTasks()));
   configureSolver();
 }
 
@@ -241,7 +278,27 @@ void Controller::configureSolver() {
   for (auto& t : tasks_) task_views_.push_back(t.get());
   constraint_views_.clear();
   for (auto& c : constraints_) constraint_views_.push_back(c.get());
-  if (solver_) solver_->configure(task_views_, priorities_, constraint_views_);
+  if (solver_) {
+    const bool first = alphas_.numTasks() == 0 && numTasks() > 0;
+    // The constraints' rows at the initial state, so that configure() can
+    // tell which rows act on what (ghc-quasistatic skips those on qdd).
+    if (initial_state_.q.size() == model_.nq && initial_state_.v.size() == model_.nv) {
+      computeControlQuantities(model_, data_, initial_state_);
+      const ControlContext ctx{model_, data_, initial_state_, layout_, 0.0, dt_};
+      for (Constraint* c : constraint_views_) c->update(ctx);
+    }
+    solver_->configure(task_views_, priorities_, constraint_views_);
+    if (solver_->hasPriorityMatrix() && first) {
+      // The solver's initial alphas (strict levels, or a configured matrix).
+      Eigen::MatrixXd alpha(numTasks(), numTasks());
+      for (int i = 0; i < numTasks(); ++i)
+        for (int j = 0; j < numTasks(); ++j) alpha(i, j) = solver_->priority(i, j);
+      alphas_.reset(alpha);
+    } else if (first) {
+      alphas_.reset(PrioritySchedule::strictAlphas(priorities_, deleted_, numTasks()));
+    }
+    alphas_pending_ = solver_->hasPriorityMatrix() && !first;
+  }
   output_.x = VectorX::Zero(layout_.size());
   output_.task_objectives = VectorX::Constant(static_cast<int>(tasks_.size()), std::numeric_limits<double>::quiet_NaN());
   command_.tau = VectorX::Zero(layout_.numActuated());
@@ -255,6 +312,14 @@ void Controller::configureSolver() {
     max_rows = std::max(max_rows, tasks_[i]->dimension());
   }
   residual_buffer_ = VectorX::Zero(max_rows);
+  int max_inequalities = 0;
+  for (const auto& c : constraints_) max_inequalities = std::max(max_inequalities, c->numInequalities());
+  check_buffer_ = VectorX::Zero(max_inequalities);
+  for (int i = 0; i < numTasks(); ++i) {
+    TargetRamp& r = target_ramps_[i];
+    const int n = tasks_[i]->targetSize();
+    if (r.value.size() != n) r.from = r.to = r.value = VectorX::Zero(n), r.active = false;
+  }
   command_.message.reserve(256);
 }
 
@@ -273,52 +338,100 @@ const Command& Controller::update(const RobotState& state, double time) {
   const auto start = std::chrono::steady_clock::now();
   command_.iterations = 0;
   command_.message.clear();
+  try {
+    solveStep(state, time);
+  } catch (const std::exception& e) {
+    // A plugin broke its contract (update and solve must not throw): report
+    // it and keep the defined, safe output.
+    command_.status = SolveStatus::NumericalError;
+    command_.message = "exception in the control step: ";
+    command_.message += e.what();
+    writeFallback(state, false);
+  } catch (...) {
+    command_.status = SolveStatus::NumericalError;
+    command_.message = "unknown exception in the control step";
+    writeFallback(state, false);
+  }
+  command_.solve_time_us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+  return command_;
+}
+
+void Controller::solveStep(const RobotState& state, double time) {
   const bool valid = state.q.size() == model_.nq && state.v.size() == model_.nv && allFinite(state.q) &&
-                     allFinite(state.v) &&
+                     allFinite(state.v) && std::isfinite(time) &&
                      (state.measured_wrenches.size() == 0 || state.measured_wrenches.size() == layout_.numWrenches());
   if (!valid) {
     command_.status = SolveStatus::InvalidState;
     command_.message = "state has the wrong size or a non-finite entry";
     writeFallback(state, false);
+    return;
+  }
+  applySchedules(time);
+  computeControlQuantities(model_, data_, state);
+  const ControlContext ctx{model_, data_, state, layout_, time, dt_};
+  for (Task* t : task_views_) t->update(ctx);
+  for (Constraint* c : constraint_views_) c->update(ctx);
+  output_.status = SolveStatus::NotConfigured;
+  output_.iterations = 0;
+  output_.message = "";
+  output_.task_objectives.setConstant(std::numeric_limits<double>::quiet_NaN());
+  solver_->solve(ctx, task_views_, constraint_views_, output_);
+  command_.iterations = output_.iterations;
+  command_.status = output_.status;
+  if (output_.status == SolveStatus::Optimal && !output_.x.allFinite()) {
+    command_.status = SolveStatus::NumericalError;
+    output_.message = "the solver returned a non-finite solution";
+  }
+  if (command_.status == SolveStatus::Optimal) {
+    command_.qdd = output_.x.segment(layout_.qddOffset(), layout_.nv());
+    command_.tau = output_.x.segment(layout_.tauOffset(), layout_.numActuated());
+    command_.wrenches = output_.x.segment(layout_.wrenchOffset(), layout_.numWrenches());
+    checkUnenforcedRows();
   } else {
-    computeControlQuantities(model_, data_, state);
-    const ControlContext ctx{model_, data_, state, layout_, time, dt_};
-    for (Task* t : task_views_) t->update(ctx);
-    for (Constraint* c : constraint_views_) c->update(ctx);
-    output_.status = SolveStatus::NotConfigured;
-    output_.iterations = 0;
-    output_.message = "";
-    output_.task_objectives.setConstant(std::numeric_limits<double>::quiet_NaN());
-    solver_->solve(ctx, task_views_, constraint_views_, output_);
-    command_.iterations = output_.iterations;
-    command_.status = output_.status;
-    if (output_.status == SolveStatus::Optimal && !output_.x.allFinite()) {
-      command_.status = SolveStatus::NumericalError;
-      output_.message = "the solver returned a non-finite solution";
-    }
-    if (command_.status == SolveStatus::Optimal) {
-      command_.qdd = output_.x.segment(layout_.qddOffset(), layout_.nv());
-      command_.tau = output_.x.segment(layout_.tauOffset(), layout_.numActuated());
-      command_.wrenches = output_.x.segment(layout_.wrenchOffset(), layout_.numWrenches());
-    } else {
-      command_.message = output_.message;
-      writeFallback(state, true);
-    }
-    for (int i = 0; i < numTasks(); ++i) {
-      const Task& t = *task_views_[i];
-      auto r = residual_buffer_.head(t.dimension());
-      r.noalias() = t.matrix() * output_.x;
-      r -= t.vector();
-      const bool ok = command_.status == SolveStatus::Optimal;
-      command_.tasks[i].residual = ok ? r.norm() : 0.0;
-      const double own = i < output_.task_objectives.size() ? output_.task_objectives[i] : command_.tasks[i].residual;
-      command_.tasks[i].objective_residual = !ok ? 0.0 : std::isfinite(own) ? own : command_.tasks[i].residual;
-      command_.tasks[i].error = t.error().norm();
+    command_.message = output_.message;
+    writeFallback(state, true);
+  }
+  const bool ok = isSolved(command_.status);
+  for (int i = 0; i < numTasks(); ++i) {
+    const Task& t = *task_views_[i];
+    auto r = residual_buffer_.head(t.dimension());
+    r.noalias() = t.matrix() * output_.x;
+    r -= t.vector();
+    command_.tasks[i].residual = ok ? r.norm() : 0.0;
+    const double own = i < output_.task_objectives.size() ? output_.task_objectives[i] : command_.tasks[i].residual;
+    command_.tasks[i].objective_residual = !ok ? 0.0 : std::isfinite(own) ? own : command_.tasks[i].residual;
+    command_.tasks[i].error = t.error().norm();
+  }
+}
+
+void Controller::checkUnenforcedRows() {
+  // Rows the solver does not enforce (its warnings() say which): a violation
+  // beyond 1e-6 (relative to the bound's size) is reported, the command kept.
+  for (int c = 0; c < numConstraints(); ++c) {
+    if (solver_->enforcesInequalities(c)) continue;
+    const Constraint& k = *constraint_views_[c];
+    const int m = k.numInequalities();
+    if (m == 0 || !k.enabled()) continue;
+    auto v = check_buffer_.head(m);
+    v.noalias() = k.inequalityMatrix() * output_.x;
+    for (int r = 0; r < m; ++r) {
+      const double lo = k.lowerBound()[r], hi = k.upperBound()[r];
+      const double tol = 1e-6 * (1.0 + std::max(std::abs(std::isfinite(lo) ? lo : 0.0), std::abs(std::isfinite(hi) ? hi : 0.0)));
+      if (v[r] < lo - tol || v[r] > hi + tol) {
+        command_.status = SolveStatus::LimitViolated;
+        command_.message = "constraint '";
+        command_.message += k.name();
+        command_.message += "' (type '";
+        command_.message += k.type();
+        command_.message += "', not enforced by solver '";
+        command_.message += solver_->type();
+        command_.message += "') is violated at row ";
+        command_.message += std::to_string(r);  // short: within the reserved capacity
+        return;
+      }
     }
   }
-  command_.solve_time_us =
-      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
-  return command_;
 }
 
 }  // namespace hierarch

@@ -10,54 +10,36 @@
 #include <vector>
 
 #include "hierarch/config/config_node.hpp"
+#include "hierarch/sequencing/task_sequencer.hpp"
 #include "hierarch/sandbox/robot_collider.hpp"
 #include "hierarch/sandbox/scene_object.hpp"
 
 namespace hierarch::sandbox {
 
-struct ScenarioEvent {
-  enum class Kind { SetTarget, Trajectory, Transition, Hierarchy, Insert, Delete, Enable, Disable };
-  Kind kind = Kind::SetTarget;
-  double at = 0.0;  ///< s; in a state's on_enter: after entering the state.
-  ConfigNode node;  ///< The event's YAML, for errors found later.
-  std::string task;
-  std::string constraint;  ///< enable / disable
-  // set_target (with `duration` > 0: a cosine ramp from the current target)
-  VectorX value;
-  // trajectory (lemniscate)
+/// A timeline or on_enter event: the SDK's ControllerEvent
+/// (hierarch/sequencing/controller_event.hpp), plus the sandbox's own kind
+/// `trajectory` (ControllerEvent::Kind::Custom, read by trajectoryOf()).
+using ScenarioEvent = ControllerEvent;
+
+/// `trajectory: {task, type: lemniscate | sinusoid, center, amplitude, period}`.
+struct TrajectorySpec {
   Vector3 center = Vector3::Zero(), amplitude = Vector3::Zero();
   double period = 1.0;
-  bool sinusoid = false;    ///< trajectory type sinusoid
-  bool has_center = true;   ///< sinusoid without `center`: the task's target at the event
-  // transition / hierarchy / insert / delete
-  std::string task_j;
-  double to = 0.0;
-  double duration = 0.0;
-  std::vector<std::vector<std::string>> levels;
-  std::map<std::string, double> weights;
-  std::string name;  ///< hierarchy: the phase name ("" = "phase k")
-  int insert_level = -1;  ///< insert (non-GHC solvers): level to add the task at, -1 = a new lowest level
+  bool sinusoid = false;   ///< type sinusoid
+  bool has_center = true;  ///< sinusoid without `center`: the task's target at the event
+  std::string task;
 };
+/// Reads (and checks) a `trajectory` event's body.
+TrajectorySpec trajectoryOf(const ScenarioEvent& e);
 
+/// `on_contact: {frame, object, force_above}` (a custom transition of the
+/// sequencer, evaluated by the sandbox), and the `force_reference` /
+/// `obstacle` sections' {frame, object, value}.
 struct ContactCondition {
   std::string frame, object;
   double force_above = 0.0;
 };
-
-struct StateTransition {
-  std::string to;
-  double after = -1.0;  ///< s in the state; < 0: not a timed transition
-  bool on_contact = false;
-  ContactCondition contact;
-  ConfigNode node;
-};
-
-struct ScenarioState {
-  std::string name;
-  std::vector<ScenarioEvent> on_enter;
-  std::vector<StateTransition> transitions;
-  ConfigNode node;
-};
+ContactCondition contactConditionOf(const ConfigNode& node, const std::string& value_key);
 
 /// A foot of a balancing scenario: its sole frame (z out of the sole), the
 /// rectangle's size [x, y] and its centre in the frame (default the origin).
@@ -104,7 +86,10 @@ struct Scenario {
   bool gravity = true;
   std::vector<SceneObjectSpec> scene;
   std::vector<ScenarioEvent> timeline;  ///< Sorted by `at` (stable).
-  std::vector<ScenarioState> states;    ///< The first one is the initial state.
+  /// The state machine (the SDK's TaskSequencer, docs/sequencing.md): its
+  /// YAML and the states it parses to (the first one is the initial state).
+  ConfigNode states_node;
+  std::vector<SequencerState> states;
   bool has_force_reference = false;
   ContactCondition force_reference;     ///< frame, object; force_above holds the reference value (N)
   double force_settle = 0.0;            ///< `settle`: s after the first contact before the force error counts
@@ -133,6 +118,9 @@ struct Scenario {
   std::vector<RobotColliderSpec> robot_colliders;
   ConfigNode root;
 };
+
+/// The sequencer options of scenarios: custom event `trajectory`, custom condition `on_contact`.
+TaskSequencer::Options scenarioSequencerOptions();
 
 /// Throws ConfigError (file:line: what) on any structural mistake.
 Scenario loadScenario(const std::string& path);

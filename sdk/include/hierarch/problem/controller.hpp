@@ -6,15 +6,20 @@
 #include <vector>
 
 #include "hierarch/problem/command.hpp"
+#include "hierarch/problem/cosine_ramp.hpp"
 #include "hierarch/problem/hierarchy_solver.hpp"
+#include "hierarch/problem/priority_schedule.hpp"
 #include "hierarch/registry/plugin_registry.hpp"
 
 namespace hierarch {
 
 struct ControllerOverrides {
-  std::string solver;  ///< Replace solver.type when not empty.
+  std::string solver;  ///< Replace solver.type when not empty (its options: the `solver.<type>` block).
   std::string qp;      ///< Replace qp.type when not empty.
 };
+
+/// Task names, level by level, the highest first.
+using Levels = std::vector<std::vector<std::string>>;
 
 class Controller {
  public:
@@ -29,6 +34,8 @@ class Controller {
   /// One control step. Never throws, never returns non-finite numbers, does
   /// not allocate (after the first call).
   const Command& update(const RobotState& state, double time);
+  /// The command of the last update (task errors, status).
+  const Command& lastCommand() const { return command_; }
 
   const Model& model() const { return model_; }
   const VariableLayout& layout() const { return layout_; }
@@ -36,31 +43,92 @@ class Controller {
   /// The configuration's initial state (neutral and at rest by default).
   const RobotState& initialState() const { return initial_state_; }
 
-  // --- Run time: structure changes happen here, not in update() ----------
+  /// What the solver does not honour of this configuration (stated once, at
+  /// set-up and after every structural change; `hierarch solve` prints them).
+  const std::vector<std::string>& warnings() const { return solver_->warnings(); }
+
+  // --- Structure (may allocate; never call from inside the control step) ---
   int numTasks() const { return static_cast<int>(tasks_.size()); }
   Task& task(const std::string& name);
   Task& task(int index) { return *tasks_[index]; }
   int taskIndex(const std::string& name) const;  ///< -1 when absent
   const Priorities& priorities() const { return priorities_; }
-  /// Task creation from a YAML node as in the config's `tasks` list.
+  /// Task creation from a YAML node as in the config's `tasks` list, into
+  /// level `level` (a new lowest level when level < 0 or past the last).
   void addTask(const ConfigNode& task_config, int level);
   void removeTask(const std::string& name);
   /// Moves a task to another level (creating levels as needed).
   void setTaskLevel(const std::string& name, int level);
-  void setTaskWeight(const std::string& name, double weight) { task(name).setWeight(weight); }
+  /// Validated (ConfigError on a negative or non-finite weight); allocation-free.
+  void setTaskWeight(const std::string& name, double weight);
   HierarchySolver& solver() { return *solver_; }
+  const HierarchySolver& solver() const { return *solver_; }
   Constraint& constraint(const std::string& name);
+  Constraint& constraint(int index) { return *constraints_[index]; }
   /// Switches a constraint on or off at run time (Constraint::setEnabled;
   /// allocation-free, takes effect at the next update). Throws ConfigError
   /// for an unknown name (with a suggestion) and for a constraint whose type
   /// cannot be switched (only `contact` can).
   void setConstraintEnabled(const std::string& name, bool enabled);
   int numConstraints() const { return static_cast<int>(constraints_.size()); }
+  /// The YAML a task or constraint was built from (its keys, e.g. `frame`, `limit`).
+  const ConfigNode& taskConfig(int index) const { return task_configs_[static_cast<std::size_t>(index)]; }
+  const ConfigNode& constraintConfig(int index) const { return constraint_configs_[static_cast<std::size_t>(index)]; }
+
+  // --- Run-time hierarchy (docs/config.md, "Run-time hierarchy") -----------
+  // Called between updates with the time t of the next update; each change
+  // runs over [t, t + duration] inside update(), which stays allocation-free.
+  // What each solver does: with a priority matrix (ghc, ghc-quasistatic) the
+  // alphas follow cosine ramps (GHC eq. 20); weighted ramps the weights of
+  // inserted and deleted tasks; hqp and tsid switch levels at t and insert or
+  // delete a task at t + duration (its weight 0 until then / from then on).
+  // Unknown names, bad levels and bad sizes throw ConfigError.
+
+  /// The hierarchy in force (the target of a transition under way).
+  Levels levels() const;
+  /// Rearranges the tasks into `levels` (every task in exactly one level).
+  void setHierarchy(const Levels& levels, double t, double duration);
+  /// Creates a task from its YAML and brings it in over the duration, into
+  /// `level` as addTask. Throws if a task of that name exists.
+  void insertTask(const ConfigNode& task_config, int level, double t, double duration);
+  /// Brings a deleted task back, into its level, over the duration.
+  void insertTask(const std::string& name, double t, double duration);
+  /// Takes a task out over the duration; it stays in the list (insertTask(name) brings it back).
+  void deleteTask(const std::string& name, double t, double duration);
+  /// Deleted and faded out (alpha_ii = 1, or its weight at 0): it acts no more.
+  bool isDeleted(const std::string& name) const;
+  bool isDeleted(int task) const;
+  /// Moves a task's weight (>= 0) to `weight` over the duration.
+  void rampWeight(const std::string& name, double weight, double t, double duration);
+  /// Moves a task's target to `target` (Task::targetSize numbers) over the duration.
+  void rampTarget(const std::string& name, const VectorX& target, double t, double duration);
+  /// GHC's alpha_ij (and alpha_ji = 1 - alpha, i != j) to `alpha` over the
+  /// duration. False, and nothing changes, for a solver without alphas.
+  bool setPriority(const std::string& task_i, const std::string& task_j, double alpha, double t, double duration);
+  bool hasPriorityMatrix() const { return solver_->hasPriorityMatrix(); }
+  /// alpha_ij in force at the last update (NaN for solvers without alphas).
+  double priority(int task_i, int task_j) const;
+  /// The alpha_ij a transition under way settles at (NaN for solvers without alphas).
+  double priorityTarget(int task_i, int task_j) const;
+  /// The end of the last scheduled change of an alpha of task i (-inf: none).
+  double lastPriorityChange(int task) const;
 
  private:
+  struct TargetRamp {
+    VectorX from, to, value;
+    double t1 = 0.0, t2 = 0.0;
+    bool active = false;
+  };
   Controller(Model model, double dt);
+  void readSolver(const ConfigNode& config, const ControllerOverrides& overrides);
   void configureSolver();
+  void resizeSchedules();
+  void pushPriorities();
+  void applySchedules(double time);
+  void checkUnenforcedRows();
+  void solveStep(const RobotState& state, double time);
   void writeFallback(const RobotState& state, bool state_valid);
+  int requireTask(const std::string& name) const;
 
   Model model_;
   Data data_;
@@ -70,6 +138,7 @@ class Controller {
   PluginRegistry* registry_ = nullptr;
   std::vector<std::unique_ptr<Constraint>> constraints_;
   std::vector<std::unique_ptr<Task>> tasks_;
+  std::vector<ConfigNode> task_configs_, constraint_configs_;
   std::vector<Task*> task_views_;
   std::vector<Constraint*> constraint_views_;
   Priorities priorities_;
@@ -77,7 +146,14 @@ class Controller {
   SolverOutput output_;
   Command command_;
   double fallback_damping_ = 0.0;
-  VectorX residual_buffer_;
+  VectorX residual_buffer_, check_buffer_;
+  // Run-time hierarchy: per task, in task order.
+  std::vector<ScalarRamp> weight_ramps_;
+  std::vector<TargetRamp> target_ramps_;
+  std::vector<char> deleted_;
+  std::vector<double> active_weight_;  ///< The weight a task gets back when (re-)inserted.
+  PrioritySchedule alphas_;
+  bool alphas_pending_ = false;
 };
 
 }  // namespace hierarch

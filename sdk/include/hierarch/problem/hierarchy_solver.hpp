@@ -2,7 +2,9 @@
 // A hierarchy solver arranges the rows of tasks and constraints into its
 // QP(s), or its recursion, and returns the decision vector x of the layout.
 #include <functional>
+#include <limits>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "hierarch/config/config_node.hpp"
@@ -27,10 +29,16 @@ inline SolveStatus toSolveStatus(QpStatus s) {
 struct SolverSetup {
   const Model& model;
   const VariableLayout& layout;
-  ConfigNode config;  ///< The `solver` node (type, priorities, options).
+  /// The solver's own options: the block named after its type under
+  /// `solver:` (e.g. `solver: {type: hqp, hqp: {regularization: 1e-9}}`); an
+  /// empty map (every option at its default) when the file has none.
+  ConfigNode config;
   double dt = 0.001;
   /// Makes a QP backend of the configured type (each call a new instance).
   std::function<std::unique_ptr<QpBackend>()> make_qp;
+  /// Whether the configuration named the hierarchy (`levels:`); without it
+  /// every task has a level of its own, in list order.
+  bool levels_given = false;
 };
 
 struct SolverOutput {
@@ -50,6 +58,18 @@ class HierarchySolver {
  public:
   virtual ~HierarchySolver() = default;
   virtual const char* type() const = 0;
+
+  /// What this solver does not honour of the configured problem (tsid:
+  /// inequalities; ghc-quasistatic: acceleration-level constraints; weighted:
+  /// strict levels), one sentence each, stated by configure(). The Controller
+  /// exposes them and `hierarch solve` prints them.
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  /// Whether the inequality rows of constraint `index` (controller order)
+  /// are enforced. The Controller checks the rows that are not against each
+  /// result, and reports SolveStatus::LimitViolated when one is violated.
+  bool enforcesInequalities(int index) const {
+    return index < 0 || index >= static_cast<int>(unenforced_.size()) || unenforced_[index] == 0;
+  }
 
   /// Set-up, and again whenever tasks, priorities or constraints change:
   /// size every buffer here. May allocate.
@@ -85,6 +105,42 @@ class HierarchySolver {
     (void)task_i, (void)task_j, (void)alpha_target, (void)t1, (void)t2;
     return false;
   }
+  /// Whether the solver has a priority matrix alpha (setPriority works).
+  virtual bool hasPriorityMatrix() const { return false; }
+  /// Sets the whole nt x nt alpha matrix from the next solve on (entries as
+  /// given: no alpha_ji = 1 - alpha_ij completion; alpha_ij = alpha_ji = 0
+  /// means "the same level"), cancelling the solver's own transitions. The
+  /// Controller's run-time hierarchy drives GHC through this. Allocation-free;
+  /// false (nothing changed) without a priority matrix or on a wrong size.
+  virtual bool setPriorities(const Eigen::MatrixXd& alpha) {
+    (void)alpha;
+    return false;
+  }
+  /// alpha_ij in force at the last solve (NaN without a priority matrix).
+  virtual double priority(int task_i, int task_j) const {
+    (void)task_i, (void)task_j;
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+
+ protected:
+  /// For configure(): forget the previous configuration's statements.
+  void clearStatements(int num_constraints) {
+    warnings_.clear();
+    unenforced_.assign(static_cast<std::size_t>(num_constraints), 0);
+  }
+  void warn(std::string what) {
+    for (const std::string& w : warnings_)
+      if (w == what) return;
+    warnings_.push_back(std::move(what));
+  }
+  /// Constraint `index` keeps its inequality rows out of this solver's problem.
+  void markUnenforced(int index) {
+    if (index >= 0 && index < static_cast<int>(unenforced_.size())) unenforced_[index] = 1;
+  }
+
+ private:
+  std::vector<std::string> warnings_;
+  std::vector<char> unenforced_;
 };
 
 }  // namespace hierarch

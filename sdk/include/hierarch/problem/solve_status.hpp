@@ -9,7 +9,13 @@ enum class SolveStatus {
   IterationLimit,  ///< The QP stopped early.
   NumericalError,  ///< Anything else (a factorisation failed, non-finite output).
   NotConfigured,   ///< No task, or the solver was not set up.
+  /// Solved, but the result violates a constraint that this solver does not
+  /// enforce (Controller::warnings() lists them); the command is the solver's.
+  LimitViolated,
 };
+
+/// Whether the command holds the solver's solution (not the fallback).
+inline bool isSolved(SolveStatus s) { return s == SolveStatus::Optimal || s == SolveStatus::LimitViolated; }
 
 inline const char* toString(SolveStatus s) {
   switch (s) {
@@ -19,6 +25,7 @@ inline const char* toString(SolveStatus s) {
     case SolveStatus::IterationLimit: return "iteration-limit";
     case SolveStatus::NumericalError: return "numerical-error";
     case SolveStatus::NotConfigured: return "not-configured";
+    case SolveStatus::LimitViolated: return "limit-violated";
   }
   return "?";
 }

@@ -1,0 +1,161 @@
+// The Controller's run-time hierarchy (docs/config.md, "Run-time hierarchy"):
+// what each solver does with setHierarchy, deleteTask, insertTask, rampWeight,
+// rampTarget and setPriority, read back through levels(), priority() and the
+// tasks' weights, and the errors of bad calls.
+#include <gtest/gtest.h>
+
+#include "hierarch/model.hpp"
+#include "hierarch/problem/controller.hpp"
+#include "support/test_models.hpp"
+
+namespace hierarch {
+namespace {
+
+std::unique_ptr<Controller> arm(const std::string& solver) {
+  const std::string yaml =
+      "robot: {urdf: " + test::projectModel("kuka_lwr4") + ", base: fixed}\n"
+      "initial_state: {joints: {lwr_joint_2: 0.6, lwr_joint_4: -1.2, lwr_joint_6: 0.5}}\n"
+      "tasks:\n"
+      "  - {name: ee, type: cartesian, frame: lwr_ee, target: [0.45, 0.15, 0.55], kp: 100, kd: 20, weight: 1}\n"
+      "  - {name: elbow, type: cartesian, frame: lwr_elbow, target: [0.0, 0.1, 0.65], kp: 30, kd: 20, weight: 0.5}\n"
+      "  - {name: posture, type: posture, kp: 30, kd: 20, weight: 1.0e-3}\n"
+      "constraints:\n  - {name: dynamics, type: equation-of-motion}\n"
+      "levels: [[elbow], [ee], [posture]]\n"
+      "solver: {type: " + solver + "}\n";
+  return Controller::fromConfig(ConfigNode::loadString(yaml, "arm.yaml"));
+}
+
+const Command& step(Controller& c, double t) { return c.update(c.initialState(), t); }
+
+TEST(ControllerHierarchy, GhcRearrangesByCosineAlphasAndReadsThemBack) {
+  auto c = arm("ghc");
+  const int ee = c->taskIndex("ee"), elbow = c->taskIndex("elbow");
+  step(*c, 0.0);
+  EXPECT_EQ(c->priority(ee, elbow), 1.0);  // the elbow is above the end effector
+  EXPECT_EQ(c->priority(elbow, ee), 0.0);
+  c->setHierarchy({{"ee"}, {"elbow"}, {"posture"}}, 1.0, 1.0);
+  EXPECT_EQ(c->levels(), (Levels{{"ee"}, {"elbow"}, {"posture"}}));
+  step(*c, 1.25);
+  EXPECT_NEAR(c->priority(ee, elbow), 1.0 - (0.5 - 0.5 * std::cos(0.25 * M_PI)), 1e-12);
+  EXPECT_NEAR(c->priority(elbow, ee) + c->priority(ee, elbow), 1.0, 1e-12);  // a swap keeps alpha_ji = 1 - alpha_ij
+  EXPECT_NEAR(c->priorityTarget(elbow, ee), 1.0, 0.0);
+  const Command& end = step(*c, 2.0);
+  EXPECT_EQ(c->priority(elbow, ee), 1.0);
+  EXPECT_EQ(c->priority(ee, elbow), 0.0);
+  EXPECT_EQ(end.tasks[ee].level, 0);
+  EXPECT_EQ(c->lastPriorityChange(ee), 2.0);
+}
+
+TEST(ControllerHierarchy, GhcDeletesAndInsertsATaskThroughItsOwnAlpha) {
+  auto c = arm("ghc");
+  const int ee = c->taskIndex("ee"), elbow = c->taskIndex("elbow"), posture = c->taskIndex("posture");
+  const double before = step(*c, 0.0).tasks[elbow].residual;
+  c->deleteTask("elbow", 0.1, 0.2);
+  step(*c, 0.2);
+  EXPECT_NEAR(c->priority(elbow, elbow), 0.5, 1e-12);
+  EXPECT_FALSE(c->isDeleted("elbow"));  // still fading out
+  const Command& gone = step(*c, 0.3);
+  EXPECT_EQ(c->priority(elbow, elbow), 1.0);
+  EXPECT_EQ(c->priority(ee, elbow), 0.0);       // nobody is projected into a deleted task
+  EXPECT_EQ(c->priority(posture, elbow), 0.0);
+  EXPECT_TRUE(c->isDeleted("elbow"));
+  EXPECT_GT(gone.tasks[elbow].residual, before + 1e-3);  // it no longer acts
+  c->insertTask("elbow", 0.4, 0.2);
+  const Command& back = step(*c, 0.6);
+  EXPECT_EQ(c->priority(elbow, elbow), 0.0);
+  EXPECT_EQ(c->priority(ee, elbow), 1.0);
+  EXPECT_NEAR(back.tasks[elbow].residual, before, 1e-9 * (1.0 + before));
+}
+
+TEST(ControllerHierarchy, WeightedRampsTheWeightsOfDeletedAndInsertedTasks) {
+  auto c = arm("weighted");
+  c->deleteTask("elbow", 0.0, 1.0);
+  step(*c, 0.5);
+  EXPECT_NEAR(c->task("elbow").weight(), 0.25, 1e-12);  // 0.5 (1 - s(0.5)), s = 0.5
+  step(*c, 1.0);
+  EXPECT_EQ(c->task("elbow").weight(), 0.0);
+  EXPECT_TRUE(c->isDeleted("elbow"));
+  c->insertTask("elbow", 1.0, 1.0);
+  step(*c, 2.0);
+  EXPECT_EQ(c->task("elbow").weight(), 0.5);
+  c->rampWeight("posture", 1.0, 2.0, 2.0);
+  step(*c, 3.0);
+  EXPECT_NEAR(c->task("posture").weight(), 1e-3 + 0.5 * (1.0 - 1e-3), 1e-12);
+  EXPECT_TRUE(std::isnan(c->priority(0, 1)));  // no alphas
+}
+
+TEST(ControllerHierarchy, HqpSwitchesLevelsAtOnceAndDeletesAtTheEndOfTheDuration) {
+  auto c = arm("hqp");
+  c->setHierarchy({{"ee"}, {"elbow"}, {"posture"}}, 0.0, 1.0);
+  const Command& now = step(*c, 0.0);
+  EXPECT_EQ(now.tasks[c->taskIndex("ee")].level, 0);
+  EXPECT_LT(now.tasks[c->taskIndex("ee")].residual, 1e-8);
+  c->deleteTask("elbow", 0.0, 0.5);
+  step(*c, 0.4);
+  EXPECT_EQ(c->task("elbow").weight(), 0.5);
+  EXPECT_FALSE(c->isDeleted(c->taskIndex("elbow")));
+  step(*c, 0.5);
+  EXPECT_EQ(c->task("elbow").weight(), 0.0);
+  EXPECT_TRUE(c->isDeleted(c->taskIndex("elbow")));
+  c->insertTask("elbow", 0.6, 0.1);
+  step(*c, 0.65);
+  EXPECT_EQ(c->task("elbow").weight(), 0.0);
+  step(*c, 0.7);
+  EXPECT_EQ(c->task("elbow").weight(), 0.5);
+}
+
+TEST(ControllerHierarchy, TargetsRampAlongTheCosineProfile) {
+  auto c = arm("hqp");
+  step(*c, 0.0);
+  const VectorX from = c->task("ee").target();
+  VectorX to(3);
+  to << 0.3, 0.0, 0.6;
+  c->rampTarget("ee", to, 1.0, 2.0);
+  step(*c, 0.5);
+  EXPECT_TRUE(c->task("ee").target().isApprox(from));
+  step(*c, 2.0);
+  EXPECT_TRUE(c->task("ee").target().isApprox(0.5 * (from + to), 1e-12));
+  step(*c, 3.5);
+  EXPECT_TRUE(c->task("ee").target().isApprox(to, 1e-15));
+}
+
+TEST(ControllerHierarchy, InsertingANewTaskFromItsYaml) {
+  for (const char* solver : {"ghc", "hqp", "weighted"}) {
+    auto c = arm(solver);
+    step(*c, 0.0);
+    c->insertTask(ConfigNode::loadString("{name: wrist, type: cartesian, frame: lwr_ee, mode: orientation, kp: 10}", "new.yaml"),
+                  1, 0.0, 0.5);
+    ASSERT_EQ(c->numTasks(), 4) << solver;
+    EXPECT_EQ(c->levels()[1], (std::vector<std::string>{"ee", "wrist"})) << solver;
+    const Command& cmd = step(*c, 1.0);
+    EXPECT_EQ(cmd.status, SolveStatus::Optimal) << solver << ": " << cmd.message;
+    EXPECT_EQ(cmd.tasks.size(), 4u);
+    EXPECT_FALSE(c->isDeleted("wrist")) << solver;
+  }
+}
+
+TEST(ControllerHierarchy, BadCallsNameWhatIsWrong) {
+  auto c = arm("ghc");
+  auto message = [&](auto&& call) {
+    try {
+      call();
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message([&] { c->setHierarchy({{"ee"}, {"elbw"}, {"posture"}}, 0, 1); }).find("no task 'elbw' (did you mean 'elbow'?)"),
+            std::string::npos);
+  EXPECT_NE(message([&] { c->setHierarchy({{"ee"}, {"elbow"}}, 0, 1); }).find("task 'posture' is in no level"), std::string::npos);
+  EXPECT_NE(message([&] { c->rampWeight("ee", -1.0, 0, 1); }).find("the weight must be finite and >= 0"), std::string::npos);
+  EXPECT_NE(message([&] { c->setTaskWeight("ee", std::nan("")); }).find("the weight must be finite"), std::string::npos);
+  EXPECT_NE(message([&] { c->rampTarget("ee", VectorX::Zero(2), 0, 1); }).find("takes a target of 3 numbers, got 2"),
+            std::string::npos);
+  EXPECT_NE(message([&] { c->deleteTask("ee", 0, -1); }).find("the duration must be finite and >= 0"), std::string::npos);
+  EXPECT_NE(message([&] { c->setPriority("ee", "elbow", 1.5, 0, 1); }).find("alpha must be in [0, 1]"), std::string::npos);
+  auto hqp = arm("hqp");
+  EXPECT_FALSE(hqp->setPriority("ee", "elbow", 1.0, 0.0, 1.0));  // no alphas: said, nothing changes
+}
+
+}  // namespace
+}  // namespace hierarch
