@@ -17,7 +17,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 
 option(HIERARCH_BUILD_TESTS "Build the test suite" ON)
 option(HIERARCH_BUILD_BENCHMARKS "Build the benchmarks" ON)
-option(HIERARCH_BUILD_SANDBOX "Build the Bullet sandbox and the command line" ON)
+option(HIERARCH_BUILD_SANDBOX "Build the Bullet sandbox (and the command line's model check and sandbox run)" ON)
 
 # Warnings are errors-in-waiting: keep the tree clean under them.
 add_library(hierarch_warnings INTERFACE)
@@ -43,6 +43,8 @@ if(HIERARCH_BUILD_SANDBOX)
   pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
   add_subdirectory(sandbox)
 endif()
+# The `hierarch` command line (solve and model info need only the SDK).
+add_subdirectory(cli)
 
 if(HIERARCH_BUILD_TESTS)
   enable_testing()

@@ -2,7 +2,6 @@ add_library(hierarch_sandbox SHARED
   src/bullet_multibody_builder.cpp
   src/bullet_dynamics_oracle.cpp
   src/model_check.cpp
-  src/json_writer.cpp
   src/bullet_state_mapping.cpp
   src/bullet_link_colliders.cpp
   src/spring_table.cpp
@@ -26,19 +25,5 @@ target_link_libraries(hierarch_sandbox
   PUBLIC hierarch PkgConfig::BULLET
   PRIVATE ${urdfdom_LIBRARIES} hierarch_warnings)
 
-add_executable(hierarch_cli
-  cli/main.cpp
-  cli/command_line.cpp
-  cli/model_info_command.cpp
-  cli/model_check_command.cpp
-  cli/solve_command.cpp
-  cli/sandbox_run_command.cpp
-  cli/progress_bar.cpp
-)
-set_target_properties(hierarch_cli PROPERTIES OUTPUT_NAME hierarch)
-target_link_libraries(hierarch_cli PRIVATE hierarch_sandbox hierarch_warnings)
-
 install(TARGETS hierarch_sandbox LIBRARY DESTINATION lib)
-install(TARGETS hierarch_cli RUNTIME DESTINATION bin)
-set_target_properties(hierarch_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")
 set_target_properties(hierarch_sandbox PROPERTIES INSTALL_RPATH "$ORIGIN")

@@ -19,6 +19,8 @@ add_library(hierarch SHARED
   # configuration and registry
   src/config/closest_name.cpp
   src/config/config_node.cpp
+  # JSON output (metrics.json, the command line's --json)
+  src/io/json_writer.cpp
   src/registry/plugin_registry.cpp
   # control problem
   src/problem/variable_layout.cpp

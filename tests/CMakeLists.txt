@@ -13,12 +13,20 @@ target_compile_definitions(hierarch_test_support PUBLIC
   HIERARCH_SHARED_MODELS_DIR="${HIERARCH_SHARED_MODELS_DIR}"
   HIERARCH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
-# hierarch_test(name sources... [PROPERTIES prop value...]): a gtest executable
-# whose tests ctest discovers; PROPERTIES are set on each discovered test.
+# hierarch_test(name sources... [SANDBOX] [PROPERTIES prop value...]): a gtest
+# executable whose tests ctest discovers; PROPERTIES are set on each discovered
+# test. SANDBOX: the test uses the Bullet sandbox library (hierarch_sandbox);
+# with -DHIERARCH_BUILD_SANDBOX=OFF it is neither built nor registered.
 function(hierarch_test name)
-  cmake_parse_arguments(HIERARCH_TEST "" "" "PROPERTIES" ${ARGN})
+  cmake_parse_arguments(HIERARCH_TEST "SANDBOX" "" "PROPERTIES" ${ARGN})
+  if(HIERARCH_TEST_SANDBOX AND NOT HIERARCH_BUILD_SANDBOX)
+    return()
+  endif()
   add_executable(${name} ${HIERARCH_TEST_UNPARSED_ARGUMENTS})
-  target_link_libraries(${name} PRIVATE hierarch_test_support hierarch_sandbox GTest::gtest_main hierarch_warnings)
+  target_link_libraries(${name} PRIVATE hierarch_test_support GTest::gtest_main hierarch_warnings)
+  if(HIERARCH_TEST_SANDBOX)
+    target_link_libraries(${name} PRIVATE hierarch_sandbox)
+  endif()
   if(HIERARCH_TEST_PROPERTIES)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${HIERARCH_TEST_PROPERTIES})
   else()
@@ -30,7 +38,7 @@ hierarch_test(spatial_test model/spatial_test.cpp)
 hierarch_test(urdf_model_builder_test model/urdf_model_builder_test.cpp)
 hierarch_test(configuration_test model/configuration_test.cpp)
 hierarch_test(dynamics_identities_test model/dynamics_identities_test.cpp)
-hierarch_test(bullet_oracle_test model/bullet_oracle_test.cpp)
+hierarch_test(bullet_oracle_test model/bullet_oracle_test.cpp SANDBOX)
 
 # Allocation-counting tests: the counter interposes malloc for the whole
 # executable, so each has its own main (no gtest_main).
@@ -43,8 +51,15 @@ function(hierarch_allocation_test name)
 endfunction()
 hierarch_allocation_test(no_allocation_test model/no_allocation_test.cpp)
 
+# The command line (cli/): without the sandbox, `model check` and `sandbox run` say so.
+if(HIERARCH_BUILD_SANDBOX)
+  set(HIERARCH_CLI_HAS_SANDBOX 1)
+else()
+  set(HIERARCH_CLI_HAS_SANDBOX 0)
+endif()
 hierarch_test(model_cli_test cli/model_cli_test.cpp)
-target_compile_definitions(model_cli_test PRIVATE HIERARCH_CLI="$<TARGET_FILE:hierarch_cli>")
+target_compile_definitions(model_cli_test PRIVATE HIERARCH_CLI="$<TARGET_FILE:hierarch_cli>"
+  HIERARCH_CLI_HAS_SANDBOX=${HIERARCH_CLI_HAS_SANDBOX})
 add_dependencies(model_cli_test hierarch_cli)
 
 # Problem formulation: tasks (plugins loaded by the registry at run time).
@@ -59,6 +74,13 @@ add_dependencies(constraint_no_allocation_test hierarch_plugin_constraints)
 
 # Plugin registry: load errors against test-only plugin libraries.
 add_subdirectory(registry)
+# The command line reports the registry's load problems as warnings (the same test plugins).
+hierarch_test(plugin_warnings_cli_test cli/plugin_warnings_cli_test.cpp)
+target_compile_definitions(plugin_warnings_cli_test PRIVATE HIERARCH_CLI="$<TARGET_FILE:hierarch_cli>"
+  HIERARCH_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/sandbox/configs" HIERARCH_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/registry/test_plugins")
+add_dependencies(plugin_warnings_cli_test hierarch_cli hierarch_plugin_tasks hierarch_plugin_constraints
+  hierarch_plugin_solver_weighted registry_test_plugin_test_dup_a registry_test_plugin_test_dup_b
+  registry_test_plugin_test_abi999 registry_test_plugin_test_no_entry registry_test_plugin_test_null_info)
 # The out-of-tree plugin template, built against this build installed to a prefix.
 add_subdirectory(plugin_template)
 
@@ -75,7 +97,9 @@ target_compile_definitions(controller_no_allocation_test PRIVATE HIERARCH_CONFIG
 add_dependencies(controller_no_allocation_test hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_weighted)
 hierarch_test(solve_cli_test cli/solve_cli_test.cpp)
 target_compile_definitions(solve_cli_test PRIVATE HIERARCH_CLI="$<TARGET_FILE:hierarch_cli>"
-  HIERARCH_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/sandbox/configs")
+  HIERARCH_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/sandbox/configs"
+  HIERARCH_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/sandbox/scenarios"
+  HIERARCH_CLI_HAS_SANDBOX=${HIERARCH_CLI_HAS_SANDBOX})
 add_dependencies(solve_cli_test hierarch_cli hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_weighted
   hierarch_plugin_qp_ipopt hierarch_plugin_qp_nlopt)
 
@@ -107,10 +131,11 @@ add_dependencies(ghc_no_allocation_test hierarch_plugin_tasks hierarch_plugin_co
 target_compile_definitions(ghc_no_allocation_test PRIVATE HIERARCH_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/sandbox/configs")
 
 # Bullet sandbox (issue 5): scenario parsing, the spring table, a short K1 run.
+if(HIERARCH_BUILD_SANDBOX)
 foreach(sandbox_test scenario_parsing_test spring_table_test k1_run_test kuka_scenarios_test balance_scenarios_test
     table_push_scenarios_test icub_balance_test icub_table_push_test icub_ft_sensing_test robot_colliders_test
     balance_h2b_test)
-  hierarch_test(${sandbox_test} sandbox/${sandbox_test}.cpp)
+  hierarch_test(${sandbox_test} sandbox/${sandbox_test}.cpp SANDBOX)
   target_compile_definitions(${sandbox_test} PRIVATE HIERARCH_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/sandbox/scenarios")
   add_dependencies(${sandbox_test} hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_ghc
                    hierarch_plugin_solver_hqp hierarch_plugin_solver_weighted hierarch_plugin_solver_tsid
@@ -141,6 +166,7 @@ target_compile_definitions(balance_h2b_test PRIVATE H2B_DURATION=20.0 H2B_COM_RM
   H2B_SLIP_BOUND=2.5e-3 H2B_POSTURE_BOUND=0.2 H2B_JOINT_VELOCITY_BOUND=2.5)
 # iCub H1 (table push, quasi-static GHC): 8.4 s of each rearrangement period, docs/results.md (H1, iCub).
 target_compile_definitions(icub_table_push_test PRIVATE ICUB_H1_SECONDS=8.4)
+endif()
 
 # Estimation from F/T sensors (sensor joints, sub-trees, contact wrenches) and CoP / FRI.
 hierarch_test(sensor_joints_test estimation/sensor_joints_test.cpp)
@@ -149,9 +175,11 @@ hierarch_test(center_of_pressure_test estimation/center_of_pressure_test.cpp)
 hierarch_allocation_test(estimation_no_allocation_test estimation/estimation_no_allocation_test.cpp)
 # H4: Bullet F/T readings against the SDK and the estimator (humanoid32, fixed base).
 # bullet_joint_feedback_test: Bullet's own joint feedback on a hand-built chain (the defect).
-hierarch_test(bullet_joint_feedback_test sandbox/bullet_joint_feedback_test.cpp)
-hierarch_allocation_test(ft_no_allocation_test sandbox/ft_no_allocation_test.cpp)
-target_link_libraries(ft_no_allocation_test PRIVATE hierarch_sandbox)
-hierarch_test(ft_sensing_test sandbox/ft_sensing_test.cpp)
-target_compile_definitions(ft_sensing_test PRIVATE HIERARCH_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/sandbox/scenarios")
-add_dependencies(ft_sensing_test hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_ghc)
+if(HIERARCH_BUILD_SANDBOX)
+  hierarch_test(bullet_joint_feedback_test sandbox/bullet_joint_feedback_test.cpp SANDBOX)
+  hierarch_allocation_test(ft_no_allocation_test sandbox/ft_no_allocation_test.cpp)
+  target_link_libraries(ft_no_allocation_test PRIVATE hierarch_sandbox)
+  hierarch_test(ft_sensing_test sandbox/ft_sensing_test.cpp SANDBOX)
+  target_compile_definitions(ft_sensing_test PRIVATE HIERARCH_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/sandbox/scenarios")
+  add_dependencies(ft_sensing_test hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_ghc)
+endif()

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "hierarch/sandbox/json_writer.hpp"
+#include "hierarch/io/json_writer.hpp"
 #include "hierarch/sandbox/settled_rms.hpp"
 
 namespace hierarch::sandbox {

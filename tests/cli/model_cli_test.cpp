@@ -19,6 +19,10 @@ std::string writeTemp(const std::string& name, const std::string& content) {
 
 const std::string kThreeLink = hierarch::test::testDataFile("three_link.urdf");
 
+/// `model check` needs the Bullet sandbox (-DHIERARCH_BUILD_SANDBOX).
+#define SKIP_WITHOUT_SANDBOX() \
+  if (!HIERARCH_CLI_HAS_SANDBOX) GTEST_SKIP() << "this build has no sandbox: no model check"
+
 TEST(ModelCli, InfoPrintsDofMassAndJoints) {
   const CliRun run = runCli("model info " + kThreeLink);
   EXPECT_EQ(run.exit_code, 0) << run.output;
@@ -35,6 +39,7 @@ TEST(ModelCli, InfoJsonAndFramePose) {
 }
 
 TEST(ModelCli, CheckJsonHasTheDocumentedKeysAndPasses) {
+  SKIP_WITHOUT_SANDBOX();
   const CliRun run = runCli("model check " + kThreeLink + " --samples 5 --seed 3 --json");
   EXPECT_EQ(run.exit_code, 0) << run.output;
   for (const char* key : {"\"nv\": 3", "\"mass\"", "\"samples\": 5", "\"max_rel_err\"", "\"mass_matrix\"", "\"bias\"",
@@ -44,6 +49,7 @@ TEST(ModelCli, CheckJsonHasTheDocumentedKeysAndPasses) {
 }
 
 TEST(ModelCli, MissingFileExitsTwoNamingIt) {
+  SKIP_WITHOUT_SANDBOX();
   const CliRun run = runCli("model check /nonexistent/arm.urdf");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.output.find("/nonexistent/arm.urdf"), std::string::npos) << run.output;
@@ -65,6 +71,7 @@ TEST(ModelCli, MalformedXmlExitsTwoNamingTheFile) {
 }
 
 TEST(ModelCli, InvalidInertiaExitsTwoNamingTheLink) {
+  SKIP_WITHOUT_SANDBOX();
   expectBadUrdfRejected("check", "inertia.urdf",
                         "<robot name='r'><link name='slab'><inertial><mass value='1'/><inertia ixx='0.1' ixy='0' "
                         "ixz='0' iyy='0.1' iyz='0' izz='0.9'/></inertial></link></robot>",
@@ -86,6 +93,7 @@ TEST(ModelCli, UnknownFrameExitsTwoNamingIt) {
 }
 
 TEST(ModelCli, BadUsageExitsTwoWithUsage) {
+  SKIP_WITHOUT_SANDBOX();
   CliRun run = runCli("model check " + kThreeLink + " --samples many");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.output.find("--samples"), std::string::npos) << run.output;
@@ -95,6 +103,17 @@ TEST(ModelCli, BadUsageExitsTwoWithUsage) {
   run = runCli("model fly");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.output.find("unknown command"), std::string::npos) << run.output;
+}
+
+TEST(ModelCli, WithoutSandboxCheckAndRunSaySoAndExitTwo) {
+  if (HIERARCH_CLI_HAS_SANDBOX) GTEST_SKIP() << "this build has the sandbox";
+  for (const std::string command : {"model check " + kThreeLink, std::string("sandbox run scenario.yaml")}) {
+    const CliRun run = runCli(command);
+    EXPECT_EQ(run.exit_code, 2) << command;
+    EXPECT_NE(run.output.find("this build has no sandbox"), std::string::npos) << command << "\n" << run.output;
+  }
+  const CliRun info = runCli("model info " + kThreeLink);
+  EXPECT_EQ(info.exit_code, 0) << info.output;
 }
 
 }  // namespace

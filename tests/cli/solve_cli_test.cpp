@@ -36,11 +36,35 @@ TEST(SolveCli, StateFileAndQpOverride) {
   }
 }
 
-TEST(SolveCli, UnknownSolverListsTheKnownOnes) {
+TEST(SolveCli, UnknownSolverIsBlamedOnTheCommandLine) {
   const CliRun run = runCli("solve " + kKuka + " --solver wieghted");
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.output.find("kuka_lwr4.yaml:"), std::string::npos) << run.output;
-  EXPECT_NE(run.output.find("unknown solver type 'wieghted' (did you mean 'weighted'?)"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("--solver: unknown solver type 'wieghted' (did you mean 'weighted'?); known solver types: "),
+            std::string::npos)
+      << run.output;
+  EXPECT_NE(run.output.find("ghc, ghc-quasistatic, hqp, tsid, weighted"), std::string::npos) << run.output;
+  // Not on a line of the YAML file, which names another solver.
+  EXPECT_EQ(run.output.find("kuka_lwr4.yaml:"), std::string::npos) << run.output;
+}
+
+TEST(SolveCli, UnknownQpBackendIsBlamedOnTheCommandLine) {
+  const CliRun run = runCli("solve " + kKuka + " --qp activeset");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.output.find("--qp: unknown QP backend type 'activeset' (did you mean 'active-set'?); known QP backend "
+                            "types: "),
+            std::string::npos)
+      << run.output;
+  EXPECT_EQ(run.output.find("kuka_lwr4.yaml:"), std::string::npos) << run.output;
+}
+
+TEST(SolveCli, SandboxRunBlamesAnUnknownSolverOnTheCommandLine) {
+  if (!HIERARCH_CLI_HAS_SANDBOX) GTEST_SKIP() << "this build has no sandbox";
+  const CliRun run = runCli("sandbox run " + std::string(HIERARCH_SCENARIOS_DIR) + "/k1_priority_switching.yaml --solver ghq");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.output.find("--solver: unknown solver type 'ghq' (did you mean 'ghc'?); known solver types: "),
+            std::string::npos)
+      << run.output;
+  EXPECT_EQ(run.output.find(".yaml:"), std::string::npos) << run.output;
 }
 
 TEST(SolveCli, BadStateFileNamesFileAndKey) {

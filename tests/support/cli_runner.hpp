@@ -16,8 +16,9 @@ struct CliRun {
   std::string output;  // stdout and stderr
 };
 
-inline CliRun runCli(const std::string& arguments) {
-  const std::string command = std::string(HIERARCH_CLI) + " " + arguments + " 2>&1";
+/// `environment`: "NAME=value ..." assignments for the command's environment.
+inline CliRun runCli(const std::string& arguments, const std::string& environment = "") {
+  const std::string command = (environment.empty() ? "" : environment + " ") + HIERARCH_CLI + " " + arguments + " 2>&1";
   CliRun run;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return run;

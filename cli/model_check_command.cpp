@@ -2,7 +2,7 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "hierarch/sandbox/json_writer.hpp"
+#include "hierarch/io/json_writer.hpp"
 #include "hierarch/sandbox/model_check.hpp"
 #include "model_options.hpp"
 
@@ -26,7 +26,7 @@ int runModelCheck(const std::vector<std::string>& args) {
   const sandbox::ModelCheckReport report = sandbox::runModelCheck(singleUrdf(cl), options);
 
   if (cl.has("--json")) {
-    sandbox::JsonWriter w;
+    JsonWriter w;
     w.beginObject();
     w.key("urdf").value(report.urdf).key("model").value(report.model_name);
     w.key("base").value(report.floating_base ? "floating" : "fixed");

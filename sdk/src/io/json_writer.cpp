@@ -1,9 +1,9 @@
-#include "hierarch/sandbox/json_writer.hpp"
+#include "hierarch/io/json_writer.hpp"
 
 #include <cmath>
 #include <cstdio>
 
-namespace hierarch::sandbox {
+namespace hierarch {
 
 void JsonWriter::newline() {
   out_ += '\n';
@@ -109,4 +109,4 @@ JsonWriter& JsonWriter::value(const std::string& s) {
   return *this;
 }
 
-}  // namespace hierarch::sandbox
+}  // namespace hierarch

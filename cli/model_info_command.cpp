@@ -3,7 +3,7 @@
 
 #include "commands.hpp"
 #include "hierarch/model.hpp"
-#include "hierarch/sandbox/json_writer.hpp"
+#include "hierarch/io/json_writer.hpp"
 #include "model_options.hpp"
 
 namespace hierarch::cli {
@@ -39,7 +39,7 @@ int runModelInfo(const std::vector<std::string>& args) {
   const int frame = cl.options.count("--frame") ? model.frameIndex(cl.option("--frame", "")) : -1;
 
   if (cl.has("--json")) {
-    sandbox::JsonWriter w;
+    JsonWriter w;
     w.beginObject();
     w.key("name").value(model.name).key("urdf").value(model.source);
     w.key("base").value(model.base == BaseType::Floating ? "floating" : "fixed");

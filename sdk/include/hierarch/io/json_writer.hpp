@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-namespace hierarch::sandbox {
+namespace hierarch {
 
 class JsonWriter {
  public:
@@ -34,4 +34,4 @@ class JsonWriter {
   bool after_key_ = false;
 };
 
-}  // namespace hierarch::sandbox
+}  // namespace hierarch

@@ -3,9 +3,11 @@
 
 #include "command_line.hpp"
 #include "commands.hpp"
+#include "controller_overrides.hpp"
+#include "hierarch/io/json_writer.hpp"
 #include "hierarch/problem/controller.hpp"
 #include "hierarch/problem/robot_state_reader.hpp"
-#include "hierarch/sandbox/json_writer.hpp"
+#include "plugin_warnings.hpp"
 
 namespace hierarch::cli {
 
@@ -30,17 +32,15 @@ void printVector(const char* label, const VectorX& x) {
 int runSolve(const std::vector<std::string>& args) {
   const CommandLine cl = parseCommandLine(args, {"--json"}, {"--state", "--solver", "--qp"});
   if (cl.positional.size() != 1) throw UsageError("expects exactly one configuration file");
-  ControllerOverrides overrides;
-  overrides.solver = cl.option("--solver", "");
-  overrides.qp = cl.option("--qp", "");
-  std::unique_ptr<Controller> controller = Controller::fromFile(cl.positional[0], overrides);
+  const ControllerOverrides overrides = controllerOverrides(cl);
+  std::unique_ptr<Controller> controller = Controller::fromFile(cl.positional[0], overrides, pluginRegistry());
   RobotState state = controller->initialState();
   if (cl.options.count("--state"))
     state = readRobotState(controller->model(), ConfigNode::loadFile(cl.option("--state", "")));
   const Command& command = controller->update(state, 0.0);
 
   if (cl.has("--json")) {
-    sandbox::JsonWriter w;
+    JsonWriter w;
     w.beginObject();
     w.key("tau").array(command.tau).key("qdd").array(command.qdd).key("wrenches").array(command.wrenches);
     w.key("tasks").beginArray();

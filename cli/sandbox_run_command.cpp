@@ -3,6 +3,8 @@
 
 #include "command_line.hpp"
 #include "commands.hpp"
+#include "controller_overrides.hpp"
+#include "plugin_warnings.hpp"
 #include "progress_bar.hpp"
 #include "hierarch/sandbox/simulation_runner.hpp"
 
@@ -21,6 +23,8 @@ int runSandboxRun(const std::vector<std::string>& args) {
   if (cl.positional.size() != 1) throw UsageError("expects exactly one scenario file");
   sandbox::RunOptions options;
   options.solver = cl.option("--solver", "");
+  const PluginRegistry& registry = pluginRegistry();
+  if (!options.solver.empty()) checkRegisteredType("--solver", "solver", options.solver, registry.solverTypes());
   options.out_dir = cl.option("--out", "");
   if (cl.options.count("--duration")) {
     char* end = nullptr;
