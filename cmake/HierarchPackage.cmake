@@ -11,6 +11,11 @@
 #   P/lib/cmake/hierarch/hierarchTargets*.cmake  the exported target hierarch::hierarch
 #   P/lib/cmake/hierarch/HierarchPlugin.cmake  hierarch_add_plugin() for out-of-tree plugins
 #
+# and, with HIERARCH_BUILD_SANDBOX (sandbox/CMakeLists.txt):
+#   P/lib/libhierarch_sandbox.so*              the Bullet sandbox
+#   P/include/hierarch/sandbox/**              its headers
+#   P/lib/cmake/hierarch/hierarchSandboxTargets*.cmake  the exported target hierarch::sandbox
+#
 # The package is relocatable: nothing in it depends on CMAKE_INSTALL_PREFIX.
 # Included by the top-level CMakeLists.txt once the `hierarch` target exists.
 include_guard(GLOBAL)

@@ -1,3 +1,7 @@
+# The Bullet sandbox library: the multibody builder and dynamics oracle, model
+# check, the closed-loop scenarios (world, director, runner).
+# Installed with its headers as hierarch::sandbox in the hierarch CMake
+# package (cmake/HierarchPackage.cmake).
 add_library(hierarch_sandbox SHARED
   src/bullet_multibody_builder.cpp
   src/bullet_dynamics_oracle.cpp
@@ -19,11 +23,24 @@ add_library(hierarch_sandbox SHARED
   src/simulation_runner.cpp
 )
 add_library(hierarch::sandbox ALIAS hierarch_sandbox)
-target_include_directories(hierarch_sandbox PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(hierarch_sandbox PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${HIERARCH_INSTALL_INCLUDE_DIR}>)
 target_include_directories(hierarch_sandbox PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(hierarch_sandbox
   PUBLIC hierarch PkgConfig::BULLET
   PRIVATE ${urdfdom_LIBRARIES} hierarch_warnings)
+set_target_properties(hierarch_sandbox PROPERTIES
+  EXPORT_NAME sandbox
+  VERSION ${PROJECT_VERSION} SOVERSION 0
+  INSTALL_RPATH "$ORIGIN")
 
-install(TARGETS hierarch_sandbox LIBRARY DESTINATION lib)
-set_target_properties(hierarch_sandbox PROPERTIES INSTALL_RPATH "$ORIGIN")
+install(TARGETS hierarch_sandbox EXPORT hierarchSandboxTargets
+  LIBRARY DESTINATION ${HIERARCH_INSTALL_LIB_DIR})
+install(DIRECTORY include/hierarch
+  DESTINATION ${HIERARCH_INSTALL_INCLUDE_DIR}
+  FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT hierarchSandboxTargets
+  NAMESPACE hierarch::
+  FILE hierarchSandboxTargets.cmake
+  DESTINATION ${HIERARCH_INSTALL_CMAKE_DIR})

@@ -81,8 +81,13 @@ target_compile_definitions(plugin_warnings_cli_test PRIVATE HIERARCH_CLI="$<TARG
 add_dependencies(plugin_warnings_cli_test hierarch_cli hierarch_plugin_tasks hierarch_plugin_constraints
   hierarch_plugin_solver_weighted registry_test_plugin_test_dup_a registry_test_plugin_test_dup_b
   registry_test_plugin_test_abi999 registry_test_plugin_test_no_entry registry_test_plugin_test_null_info)
-# The out-of-tree plugin template, built against this build installed to a prefix.
+# The out-of-tree plugin template, built against this build installed to a prefix
+# (HIERARCH_TEST_INSTALL_PREFIX), and an application built against the installed sandbox.
+set(HIERARCH_TEST_INSTALL_PREFIX ${CMAKE_CURRENT_BINARY_DIR}/plugin_template/work/prefix)
 add_subdirectory(plugin_template)
+if(HIERARCH_BUILD_SANDBOX)
+  add_subdirectory(installed_sandbox)
+endif()
 
 # QP backends: active-set (built in), ipopt and nlopt (plugins, through the registry).
 hierarch_test(qp_backends_test qp/qp_backends_test.cpp)

@@ -8,7 +8,7 @@
 #    HIERARCH_PLUGIN_PATH=<template build dir>, creates the template's task
 #    through the registry and checks its rows on the kuka arm.
 set(template_work_dir ${CMAKE_CURRENT_BINARY_DIR}/work)
-set(template_prefix ${template_work_dir}/prefix)
+set(template_prefix ${HIERARCH_TEST_INSTALL_PREFIX})  # tests/CMakeLists.txt: shared with tests/installed_sandbox
 set(template_build_dir ${template_work_dir}/build)
 
 add_test(NAME template_plugin_build
