@@ -1,5 +1,5 @@
 # The Bullet sandbox library: the multibody builder and dynamics oracle, model
-# check, the closed-loop scenarios (world, director, runner).
+# check, the closed-loop scenarios (world, director, runner and its probes).
 # Installed with its headers as hierarch::sandbox in the hierarch CMake
 # package (cmake/HierarchPackage.cmake).
 add_library(hierarch_sandbox SHARED
@@ -19,7 +19,20 @@ add_library(hierarch_sandbox SHARED
   src/run_metrics.cpp
   src/gnuplot_plots.cpp
   src/controller_config_tasks.cpp
+  src/controller_config_constraints.cpp
   src/force_task_feedback.cpp
+  # probes: one measurement of a run each (columns, metrics, plots)
+  src/probes/scene_lookup.cpp
+  src/probes/joint_probe.cpp
+  src/probes/hierarchy_probe.cpp
+  src/probes/scene_contact_probe.cpp
+  src/probes/obstacle_probe.cpp
+  src/probes/contact_force_probe.cpp
+  src/probes/ft_sensing_probe.cpp
+  src/probes/arm_force_probe.cpp
+  src/probes/end_effector_probe.cpp
+  src/probes/solver_probe.cpp
+  src/probes/balance_probe.cpp
   src/simulation_runner.cpp
 )
 add_library(hierarch::sandbox ALIAS hierarch_sandbox)

@@ -63,7 +63,7 @@ bool ForceTaskFeedback::feeds(const std::string& task) const {
   return std::any_of(channels_.begin(), channels_.end(), [&](const Channel& c) { return c.task == task; });
 }
 
-void ForceTaskFeedback::feed() {
+void ForceTaskFeedback::beforeUpdate(double) {
   for (Channel& c : channels_) {
     const int index = controller_.taskIndex(c.task);
     if (index >= 0 && !c.wrench) controller_.task(index).setMeasurement(c.measured);
@@ -71,7 +71,8 @@ void ForceTaskFeedback::feed() {
   }
 }
 
-void ForceTaskFeedback::record(double t, double* row) {
+void ForceTaskFeedback::recordStep(const ProbeInstant& now, double* row) {
+  const double t = now.t;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (Channel& c : channels_) {
     c.measured[0] += c.smoothing * (world_.normalContactForce(c.link, c.object) - c.measured[0]);
@@ -113,12 +114,17 @@ void ForceTaskFeedback::record(double t, double* row) {
   }
 }
 
-void ForceTaskFeedback::finish(RunMetrics& m) const {
+void ForceTaskFeedback::finish(SimulationLog&, RunMetrics& m) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   m.has_force_tasks = !channels_.empty();
   m.force_rms_error = steady_n_ > 0 ? std::sqrt(steady_sq_ / steady_n_) : nan;
   m.force_peak_error_after_transition = settling_n_ > 0 ? peak_ : nan;
   m.force_steady_time = steady_n_ * dt_;
+}
+
+void ForceTaskFeedback::addPlots(PlotRequest& plot) const {
+  plot.task_forces = forceColumns();
+  plot.task_force_references = referenceColumns();
 }
 
 }  // namespace hierarch::sandbox

@@ -1,86 +1,8 @@
 #include "hierarch/sandbox/run_metrics.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <limits>
-
 #include "hierarch/io/json_writer.hpp"
-#include "hierarch/sandbox/settled_rms.hpp"
 
 namespace hierarch::sandbox {
-
-void computeRunMetrics(SimulationLog& log, const MetricsColumns& c, const std::vector<PhaseRecord>& phases, double dt,
-                       RunMetrics& m) {
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  const int rows = log.numRows();
-  m.min_obstacle_distance = c.distance >= 0 ? std::numeric_limits<double>::infinity() : nan;
-  m.max_abs_joint_velocity = 0.0;
-  m.max_torque_violation = 0.0;
-  SettledRms force(c.force_settle);
-  for (int r = 0; r < rows; ++r) {
-    for (const int col : c.v) m.max_abs_joint_velocity = std::max(m.max_abs_joint_velocity, std::abs(log.at(r, col)));
-    for (std::size_t k = 0; k < c.tau.size(); ++k) {
-      const double excess = std::abs(log.at(r, c.tau[k])) - c.torque_limit[static_cast<int>(k)];
-      if (excess > m.max_torque_violation) m.max_torque_violation = excess;
-    }
-    if (c.distance >= 0) m.min_obstacle_distance = std::min(m.min_obstacle_distance, log.at(r, c.distance));
-    if (c.contact_force >= 0) {
-      const double f = log.at(r, c.contact_force), t = log.at(r, c.time);
-      force.observe(t, f > 0.0);
-      if (f > 0.0 && force.settled(t)) force.add((f - c.force_reference) * (f - c.force_reference));
-    }
-  }
-  m.contact_force_rms_error = c.contact_force < 0 ? nan : force.rms();
-  m.has_wrench_estimation = c.estimated_force >= 0;
-  if (m.has_wrench_estimation) {
-    SettledRms estimation(c.estimation_settle);
-    for (int r = 0; r < rows; ++r) {
-      Vector3 e, b;
-      for (int k = 0; k < 3; ++k) e[k] = log.at(r, c.estimated_force + k), b[k] = log.at(r, c.bullet_force + k);
-      const bool in_contact = b.norm() > 0.0;
-      estimation.observe(log.at(r, c.time), in_contact);
-      if (in_contact && estimation.settled(log.at(r, c.time))) estimation.add((e - b).squaredNorm());
-    }
-    m.wrench_estimation_rms_error = estimation.rms();
-  }
-
-  // Jerk by second differences of the measured joint velocities:
-  // dddq_k = (v_k - 2 v_{k-1} + v_{k-2}) / dt^2, integrated as sum |dddq| dt.
-  double total = 0.0;
-  for (int r = 0; r < rows; ++r) {
-    double j = 0.0;
-    if (r >= 2)
-      for (const int col : c.v) j += std::abs(log.at(r, col) - 2 * log.at(r - 1, col) + log.at(r - 2, col)) / (dt * dt);
-    total += j * dt;
-    if (c.jerk >= 0) log.at(r, c.jerk) = j;
-    if (c.jerk_integral >= 0) log.at(r, c.jerk_integral) = total;
-  }
-  m.integrated_jerk_total = total;
-
-  m.phases.clear();
-  for (const PhaseRecord& p : phases) {
-    PhaseMetrics pm;
-    pm.phase = p;
-    const double from = p.t_end - 0.1 * (p.t_end - p.t_start);
-    for (const auto& [task, col] : c.task_errors) {
-      double sum = 0.0;
-      int n = 0;
-      for (int r = 0; r < rows; ++r) {
-        const double t = log.at(r, c.time);
-        const double e = log.at(r, col);
-        if (t >= from - 1e-12 && t <= p.t_end + 1e-12 && std::isfinite(e)) sum += e, ++n;
-      }
-      if (n == 0)  // a phase shorter than ten periods: its last logged value
-        for (int r = rows - 1; r >= 0; --r)
-          if (log.at(r, c.time) <= p.t_end + 1e-12 && std::isfinite(log.at(r, col))) {
-            sum = log.at(r, col), n = 1;
-            break;
-          }
-      pm.steady_state_error.emplace_back(task, n > 0 ? sum / n : nan);
-    }
-    m.phases.push_back(pm);
-  }
-}
 
 namespace {
 

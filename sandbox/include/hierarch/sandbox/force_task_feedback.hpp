@@ -21,20 +21,19 @@
 // `states` (a wrench task has no alpha of its own).
 // Metrics: force_rms_error = rms of F - F_ref over the steady periods of every
 // task, force_peak_error_after_transition = max |F - F_ref| over the settling
-// periods (the transient a rearrangement leaves).
+// periods (the transient a rearrangement leaves). A sandbox probe (probe.hpp).
 #include <string>
 #include <vector>
 
 #include "hierarch/problem/controller.hpp"
-#include "hierarch/sandbox/run_metrics.hpp"
+#include "hierarch/sandbox/probes/probe.hpp"
 #include "hierarch/sandbox/scenario.hpp"
 #include "hierarch/sandbox/scenario_director.hpp"
-#include "hierarch/sandbox/simulation_log.hpp"
 #include "hierarch/sandbox/simulation_world.hpp"
 
 namespace hierarch::sandbox {
 
-class ForceTaskFeedback {
+class ForceTaskFeedback : public Probe {
  public:
   /// Resolves tasks, frames and objects (ConfigError file:line on a mistake)
   /// and adds the log columns.
@@ -48,11 +47,12 @@ class ForceTaskFeedback {
   /// Whether `task` is one of the force tasks fed here.
   bool feeds(const std::string& task) const;
   /// Before Controller::update: the last measurement to every task present.
-  void feed();
+  void beforeUpdate(double t) override;
   /// After the simulation step of the period starting at t: measure, log, score.
-  void record(double t, double* row);
+  void recordStep(const ProbeInstant& now, double* row) override;
   /// Writes the force metrics (has_force_tasks and its keys).
-  void finish(RunMetrics& metrics) const;
+  void finish(SimulationLog& log, RunMetrics& metrics) override;
+  void addPlots(PlotRequest& plot) const override;
 
  private:
   struct Channel {

@@ -1,12 +1,12 @@
 #pragma once
-// The summary of a closed-loop run (DIR/metrics.json): computed after the run
-// from the log, except the controller timings that the loop measures.
+// The summary of a closed-loop run (DIR/metrics.json): each probe of the run
+// (probes/probe.hpp) writes its own keys at the end of the run.
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "hierarch/sandbox/scenario_director.hpp"
-#include "hierarch/sandbox/simulation_log.hpp"
 #include "hierarch/spatial/spatial_vector.hpp"
 
 namespace hierarch::sandbox {
@@ -21,11 +21,11 @@ struct RunMetrics {
   std::string scenario, solver;
   double sim_time = 0.0, wall_time = 0.0;
   double mean_step_time_us = 0.0, max_step_time_us = 0.0;
-  double min_obstacle_distance = 0.0;  ///< NaN (null) without an obstacle
+  double min_obstacle_distance = std::numeric_limits<double>::quiet_NaN();  ///< NaN (null) without an obstacle
   double max_abs_joint_velocity = 0.0;
   double max_torque_violation = 0.0;
   double integrated_jerk_total = 0.0;
-  double contact_force_rms_error = 0.0;  ///< NaN (null) without a force reference
+  double contact_force_rms_error = std::numeric_limits<double>::quiet_NaN();  ///< NaN (null) without a force reference
   /// With `wrench_estimation`: rms |estimated - Bullet| contact force (N) over
   /// the periods in contact from `settle` s after the first contact; the key is
   /// in metrics.json only then.
@@ -53,25 +53,6 @@ struct RunMetrics {
   double mean_torque_norm = 0.0, max_torque_norm = 0.0;  ///< |tau| (N m)
   double max_abs_foot_moment_x = 0.0;  ///< max |M_x| of the controller's sole wrenches (N m)
 };
-
-/// What the metrics read from the log: the column indices and the bounds.
-struct MetricsColumns {
-  int time = -1;
-  std::vector<int> v, tau;    ///< actuated joint velocities and torques
-  VectorX torque_limit;       ///< per actuated joint (inf: none)
-  std::vector<std::pair<std::string, int>> task_errors;  ///< task name, column
-  int distance = -1;          ///< -1: no obstacle
-  int contact_force = -1;     ///< -1: no force reference
-  double force_reference = 0.0;
-  double force_settle = 0.0;  ///< s after the first contact before the force error counts
-  int jerk = -1, jerk_integral = -1;
-  int estimated_force = -1, bullet_force = -1;  ///< first of 3 columns (x, y, z world), -1: none
-  double estimation_settle = 0.0;  ///< columns this function fills
-};
-
-/// Fills the jerk columns of the log and computes every metric but the names and timings.
-void computeRunMetrics(SimulationLog& log, const MetricsColumns& columns, const std::vector<PhaseRecord>& phases,
-                       double dt, RunMetrics& metrics);
 
 /// The JSON of metrics.json (exactly the documented keys).
 std::string metricsJson(const RunMetrics& metrics);

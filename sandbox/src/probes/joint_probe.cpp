@@ -1,0 +1,71 @@
+#include "hierarch/sandbox/probes/joint_probe.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "hierarch/sandbox/controller_config_constraints.hpp"
+
+namespace hierarch::sandbox {
+
+JointProbe::JointProbe(const Model& model, const ConfigNode& controller, double dt, SimulationLog& log)
+    : model_(model), dt_(dt) {
+  for (int i = 0; i < model.nq; ++i) {
+    std::string name = "q" + std::to_string(i);
+    for (const Body& b : model.bodies)
+      if (b.nq == 1 && b.idx_q == i) name = "q_" + b.joint_name;
+    q_cols_.push_back(log.addColumn(name));
+  }
+  for (int i = 0; i < model.nv; ++i) v_cols_.push_back(log.addColumn("v_" + model.velocity_names[i]));
+  for (int k = 0; k < model.numActuated(); ++k)
+    tau_cols_.push_back(log.addColumn("tau_" + model.velocity_names[model.actuatedOffset() + k]));
+  for (int i = 0; i < model.nv; ++i) qdd_cols_.push_back(log.addColumn("qdd_" + model.velocity_names[i]));
+  jerk_col_ = log.addColumn("jerk_abs");
+  jerk_integral_col_ = log.addColumn("jerk_integral");
+  for (int k = 0; k < model.numActuated(); ++k) actuated_v_cols_.push_back(v_cols_[model.actuatedOffset() + k]);
+  torque_limit_ = jointBounds(model, model.effort_limit, constraintOfType(controller, "torque-limits"));
+  velocity_limit_ = jointBounds(model, model.velocity_limit, constraintOfType(controller, "joint-velocity-limits"));
+}
+
+void JointProbe::recordInstant(const ProbeInstant& now, double* row) {
+  for (int i = 0; i < model_.nq; ++i) row[q_cols_[i]] = now.state->q[i];
+  for (int i = 0; i < model_.nv; ++i) row[v_cols_[i]] = now.state->v[i];
+  for (int i = 0; i < model_.numActuated(); ++i) row[tau_cols_[i]] = now.command->tau[i];
+  for (int i = 0; i < model_.nv; ++i) row[qdd_cols_[i]] = now.command->qdd[i];
+}
+
+void JointProbe::finish(SimulationLog& log, RunMetrics& m) {
+  const int rows = log.numRows();
+  m.max_abs_joint_velocity = 0.0;
+  m.max_torque_violation = 0.0;
+  for (int r = 0; r < rows; ++r) {
+    for (const int col : actuated_v_cols_)
+      m.max_abs_joint_velocity = std::max(m.max_abs_joint_velocity, std::abs(log.at(r, col)));
+    for (std::size_t k = 0; k < tau_cols_.size(); ++k) {
+      const double excess = std::abs(log.at(r, tau_cols_[k])) - torque_limit_[static_cast<int>(k)];
+      if (excess > m.max_torque_violation) m.max_torque_violation = excess;
+    }
+  }
+  // Jerk by second differences of the measured joint velocities:
+  // dddq_k = (v_k - 2 v_{k-1} + v_{k-2}) / dt^2, integrated as sum |dddq| dt.
+  double total = 0.0;
+  for (int r = 0; r < rows; ++r) {
+    double j = 0.0;
+    if (r >= 2)
+      for (const int col : actuated_v_cols_)
+        j += std::abs(log.at(r, col) - 2 * log.at(r - 1, col) + log.at(r - 2, col)) / (dt_ * dt_);
+    total += j * dt_;
+    log.at(r, jerk_col_) = j;
+    log.at(r, jerk_integral_col_) = total;
+  }
+  m.integrated_jerk_total = total;
+}
+
+void JointProbe::addPlots(PlotRequest& plot) const {
+  plot.velocities = actuated_v_cols_;
+  plot.torques = tau_cols_;
+  plot.velocity_limit = velocity_limit_;
+  plot.torque_limit = torque_limit_;
+  plot.jerk_integral = jerk_integral_col_;
+}
+
+}  // namespace hierarch::sandbox
