@@ -124,6 +124,43 @@ void drawProbePlots(const Scenario& scenario, const SimulationLog& log, const Pr
   result.plot_warning = plots.warning;
 }
 
+/// The closed loop, one control period at a time (docs/sandbox.md, "The loop").
+class ClosedLoop {
+ public:
+  ClosedLoop(Controller& controller, SimulationWorld& world, ScenarioDirector& director, const Probes& probes,
+             SimulationLog& log, int time_col)
+      : controller_(controller), world_(world), director_(director), probes_(probes), log_(log), time_col_(time_col),
+        state_(controller.initialState()) {
+    world.setRobotState(state_);
+  }
+
+  /// Reads the state, fires the events, solves, records the instant t, steps, records the step.
+  void period(int k, double t) {
+    world_.readRobotState(state_);
+    director_.beforeUpdate(t);
+    for (const auto& probe : probes_.all) probe->beforeUpdate(t);
+    const auto t0 = std::chrono::steady_clock::now();
+    const Command& cmd = controller_.update(state_, t);
+    const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    const ProbeInstant now{k, t, &state_, &cmd, us};
+    double* row = log_.appendRow();
+    row[time_col_] = t;
+    for (const auto& probe : probes_.all) probe->recordInstant(now, row);
+    world_.setTorques(cmd.tau);
+    world_.step();
+    for (const auto& probe : probes_.all) probe->recordStep(now, row);
+  }
+
+ private:
+  Controller& controller_;
+  SimulationWorld& world_;
+  ScenarioDirector& director_;
+  const Probes& probes_;
+  SimulationLog& log_;
+  int time_col_;
+  RobotState state_;
+};
+
 }  // namespace
 
 RunResult runScenario(const std::string& scenario_path, const RunOptions& options) {
@@ -142,26 +179,12 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
   const int steps = static_cast<int>(std::llround(scenario.duration / dt));
   log.reserve(steps);
 
-  RobotState state = controller->initialState();
-  world->setRobotState(state);
+  ClosedLoop loop(*controller, *world, director, probes, log, time_col);
   const auto wall_start = std::chrono::steady_clock::now();
   const int progress_every = std::max(1, steps / 100);
   for (int k = 0; k < steps; ++k) {
-    const double t = k * dt;
-    world->readRobotState(state);
-    director.beforeUpdate(t);
-    for (const auto& probe : probes.all) probe->beforeUpdate(t);
-    const auto t0 = std::chrono::steady_clock::now();
-    const Command& cmd = controller->update(state, t);
-    const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-    const ProbeInstant now{k, t, &state, &cmd, us};
-    double* row = log.appendRow();
-    row[time_col] = t;
-    for (const auto& probe : probes.all) probe->recordInstant(now, row);
-    world->setTorques(cmd.tau);
-    world->step();
-    for (const auto& probe : probes.all) probe->recordStep(now, row);
-    if (options.progress && (k % progress_every == 0)) options.progress(t, scenario.duration);
+    loop.period(k, k * dt);
+    if (options.progress && (k % progress_every == 0)) options.progress(k * dt, scenario.duration);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   director.finish(steps * dt);

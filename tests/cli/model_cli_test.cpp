@@ -107,7 +107,7 @@ TEST(ModelCli, BadUsageExitsTwoWithUsage) {
 
 TEST(ModelCli, WithoutSandboxCheckAndRunSaySoAndExitTwo) {
   if (HIERARCH_CLI_HAS_SANDBOX) GTEST_SKIP() << "this build has the sandbox";
-  for (const std::string command : {"model check " + kThreeLink, std::string("sandbox run scenario.yaml")}) {
+  for (const std::string& command : {"model check " + kThreeLink, std::string("sandbox run scenario.yaml")}) {
     const CliRun run = runCli(command);
     EXPECT_EQ(run.exit_code, 2) << command;
     EXPECT_NE(run.output.find("this build has no sandbox"), std::string::npos) << command << "\n" << run.output;

@@ -1,7 +1,8 @@
 // Every log.csv row describes one control instant (docs/sandbox.md, "The log"):
 // the poses of a row (ee_*, obstacle_distance) are those of the row's joint
 // positions q, not of the state after the step. A row mixing the instants
-// before and after the step is off by v dt, far above the tolerance here.
+// before and after the step is off by v dt (up to 4.4e-4 m here), far above
+// the tolerance (2e-8 m, the 9 digits of log.csv).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -78,9 +79,10 @@ TEST(LogInstant, PosesOfARowAreThoseOfItsJointPositions) {
       largest_move = std::max(largest_move, (logged - hierarch::Vector3(log.rows[k - 1][x], log.rows[k - 1][x + 1],
                                                                           log.rows[k - 1][x + 2])).norm());
   }
-  EXPECT_LT(worst, 1e-9) << "a row's end-effector pose is not the one of its q";
-  // The arm moves enough that a pose read after the step would be caught.
-  EXPECT_GT(largest_move, 1e-6);
+  // log.csv keeps 9 significant digits: a few 1e-9 m from the rounding of q and of the pose.
+  EXPECT_LT(worst, 2e-8) << "a row's end-effector pose is not the one of its q";
+  // The arm moves enough (4.4e-4 m in a period, measured) that a pose read after the step would be caught.
+  EXPECT_GT(largest_move, 1e-5);
 }
 
 }  // namespace
