@@ -1,8 +1,11 @@
+# The Bullet sandbox library: the multibody builder and dynamics oracle, model
+# check, the closed-loop scenarios (world, director, runner and its probes).
+# Installed with its headers as hierarch::sandbox in the hierarch CMake
+# package (cmake/HierarchPackage.cmake).
 add_library(hierarch_sandbox SHARED
   src/bullet_multibody_builder.cpp
   src/bullet_dynamics_oracle.cpp
   src/model_check.cpp
-  src/json_writer.cpp
   src/bullet_state_mapping.cpp
   src/bullet_link_colliders.cpp
   src/spring_table.cpp
@@ -15,29 +18,41 @@ add_library(hierarch_sandbox SHARED
   src/run_metrics.cpp
   src/gnuplot_plots.cpp
   src/controller_config_tasks.cpp
+  src/controller_config_constraints.cpp
   src/force_task_feedback.cpp
+  # probes: one measurement of a run each (columns, metrics, plots)
+  src/probes/scene_lookup.cpp
+  src/probes/joint_probe.cpp
+  src/probes/hierarchy_probe.cpp
+  src/probes/scene_contact_probe.cpp
+  src/probes/obstacle_probe.cpp
+  src/probes/contact_force_probe.cpp
+  src/probes/ft_sensing_probe.cpp
+  src/probes/arm_force_probe.cpp
+  src/probes/end_effector_probe.cpp
+  src/probes/solver_probe.cpp
+  src/probes/balance_probe.cpp
   src/simulation_runner.cpp
 )
 add_library(hierarch::sandbox ALIAS hierarch_sandbox)
-target_include_directories(hierarch_sandbox PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(hierarch_sandbox PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${HIERARCH_INSTALL_INCLUDE_DIR}>)
 target_include_directories(hierarch_sandbox PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(hierarch_sandbox
   PUBLIC hierarch PkgConfig::BULLET
   PRIVATE ${urdfdom_LIBRARIES} hierarch_warnings)
+set_target_properties(hierarch_sandbox PROPERTIES
+  EXPORT_NAME sandbox
+  VERSION ${PROJECT_VERSION} SOVERSION 0
+  INSTALL_RPATH "$ORIGIN")
 
-add_executable(hierarch_cli
-  cli/main.cpp
-  cli/command_line.cpp
-  cli/model_info_command.cpp
-  cli/model_check_command.cpp
-  cli/solve_command.cpp
-  cli/sandbox_run_command.cpp
-  cli/progress_bar.cpp
-)
-set_target_properties(hierarch_cli PROPERTIES OUTPUT_NAME hierarch)
-target_link_libraries(hierarch_cli PRIVATE hierarch_sandbox hierarch_warnings)
-
-install(TARGETS hierarch_sandbox LIBRARY DESTINATION lib)
-install(TARGETS hierarch_cli RUNTIME DESTINATION bin)
-set_target_properties(hierarch_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")
-set_target_properties(hierarch_sandbox PROPERTIES INSTALL_RPATH "$ORIGIN")
+install(TARGETS hierarch_sandbox EXPORT hierarchSandboxTargets
+  LIBRARY DESTINATION ${HIERARCH_INSTALL_LIB_DIR})
+install(DIRECTORY include/hierarch
+  DESTINATION ${HIERARCH_INSTALL_INCLUDE_DIR}
+  FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT hierarchSandboxTargets
+  NAMESPACE hierarch::
+  FILE hierarchSandboxTargets.cmake
+  DESTINATION ${HIERARCH_INSTALL_CMAKE_DIR})
