@@ -17,8 +17,7 @@ add_library(hierarch_sandbox SHARED
   src/simulation_log.cpp
   src/run_metrics.cpp
   src/gnuplot_plots.cpp
-  src/controller_config_tasks.cpp
-  src/controller_config_constraints.cpp
+  src/controller_queries.cpp
   src/force_task_feedback.cpp
   # probes: one measurement of a run each (columns, metrics, plots)
   src/probes/scene_lookup.cpp

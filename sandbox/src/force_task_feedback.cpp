@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "hierarch/config/closest_name.hpp"
-#include "hierarch/sandbox/controller_config_tasks.hpp"
+#include "hierarch/sandbox/controller_queries.hpp"
 
 namespace hierarch::sandbox {
 
@@ -22,7 +22,7 @@ ForceTaskFeedback::ForceTaskFeedback(const Scenario& scenario, Controller& contr
       spec.node.failAt("task", "unknown task '" + spec.task + "'" + closestNameSuffix(spec.task, names));
     Channel c;
     c.task = spec.task;
-    const std::string frame = spec.frame.empty() ? configTaskKey(scenario.controller, spec.task, "frame") : spec.frame;
+    const std::string frame = spec.frame.empty() ? taskKey(controller, spec.task, "frame") : spec.frame;
     if (frame.empty()) spec.node.failAt("frame", "missing: the task has no frame to take");
     c.link = world.robotContactLink(frame);
     if (c.link < -1) spec.node.failAt("frame", "unknown robot frame '" + frame + "'");

@@ -69,19 +69,19 @@ Probes makeProbes(const Scenario& scenario, Controller& controller, SimulationWo
                   const ScenarioDirector& director, int time_col, SimulationLog& log) {
   const SceneLookup scene(world);
   Probes p;
-  p.add(std::make_unique<JointProbe>(controller.model(), scenario.controller, controller.controlPeriod(), log));
+  p.add(std::make_unique<JointProbe>(controller, controller.controlPeriod(), log));
   auto force_tasks = std::make_unique<ForceTaskFeedback>(scenario, controller, world, director, log);
   const ForceTaskFeedback* feedback = force_tasks.get();
   p.add(std::make_unique<HierarchyProbe>(
-      scenario.controller, controller, director, time_col,
+      controller, director, time_col,
       [feedback](const std::string& task) { return feedback->feeds(task); }, log));
   p.add(std::make_unique<SceneContactProbe>(world, log));
-  const ObstacleProbe* obstacle = p.add(ObstacleProbe::create(scenario, scene, log));
+  const ObstacleProbe* obstacle = p.add(ObstacleProbe::create(scenario, controller, scene, log));
   if (scenario.has_force_reference) p.add(std::make_unique<ContactForceProbe>(scenario, scene, log));
   p.add(FtSensingProbe::create(scenario, controller.model(), world, log));
   if (!scenario.arm_forces.empty()) p.add(std::make_unique<ArmForceProbe>(scenario.arm_forces, scene, log));
   p.add(std::move(force_tasks));
-  p.add(EndEffectorProbe::create(scenario, obstacle ? obstacle->frame() : std::string(), world, log));
+  p.add(EndEffectorProbe::create(scenario, controller, obstacle ? obstacle->frame() : std::string(), world, log));
   p.solver = p.add(std::make_unique<SolverProbe>(log));
   if (!scenario.feet.empty()) p.add(std::make_unique<BalanceProbe>(scenario, controller, scene, log));
   return p;

@@ -29,9 +29,24 @@ TEST(PluginWarningsCli, LoadProblemsAreWarningsAndTheSolveRuns) {
 }
 
 TEST(PluginWarningsCli, NoWarningWithoutProblems) {
-  const CliRun run = runCli("solve " + kKuka);
+  // (under hqp: the file's own weighted solver warns that it does not use the levels)
+  const CliRun run = runCli("solve " + kKuka + " --solver hqp");
   EXPECT_EQ(run.exit_code, 0) << run.output;
   EXPECT_EQ(run.output.find("warning:"), std::string::npos) << run.output;
+}
+
+TEST(PluginWarningsCli, WhatTheSolverDoesNotHonourIsAWarning) {
+  const CliRun run = runCli("solve " + kKuka);
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("warning: weighted has no strict levels: the 3 levels are not used"), std::string::npos)
+      << run.output;
+  const CliRun tsid = runCli("solve " + kKuka + " --solver tsid --json");
+  EXPECT_NE(tsid.output.find("warning: tsid enforces no inequality: the limits of 'joint_positions', 'joint_velocities', "
+                             "'torques', 'obstacle' are checked, not enforced"),
+            std::string::npos)
+      << tsid.output;
+  EXPECT_NE(tsid.output.find("\"warnings\": [\n    \"tsid enforces no inequality"), std::string::npos) << tsid.output;
+  EXPECT_EQ(tsid.exit_code, 0);  // within every limit at this state (stack_config_test has a violation)
 }
 
 }  // namespace

@@ -1,14 +1,14 @@
 #include "hierarch/sandbox/probes/end_effector_probe.hpp"
 
-#include "hierarch/sandbox/controller_config_tasks.hpp"
+#include "hierarch/sandbox/controller_queries.hpp"
 
 namespace hierarch::sandbox {
 
-std::unique_ptr<EndEffectorProbe> EndEffectorProbe::create(const Scenario& scenario, const std::string& obstacle_frame,
+std::unique_ptr<EndEffectorProbe> EndEffectorProbe::create(const Scenario& scenario, const Controller& controller, const std::string& obstacle_frame,
                                                            const SimulationWorld& world, SimulationLog& log) {
   const std::string frame = !scenario.tracked_frame.empty() ? scenario.tracked_frame
                             : !obstacle_frame.empty()       ? obstacle_frame
-                                                            : firstCartesianFrame(scenario.controller);
+                                                            : firstCartesianFrame(controller);
   if (frame.empty()) return nullptr;
   const int link = world.robotLink(frame);
   if (link < -1) {

@@ -3,11 +3,11 @@
 #include <cmath>
 #include <limits>
 
-#include "hierarch/sandbox/controller_config_tasks.hpp"
+#include "hierarch/sandbox/controller_queries.hpp"
 
 namespace hierarch::sandbox {
 
-HierarchyProbe::HierarchyProbe(const ConfigNode& controller_config, Controller& controller,
+HierarchyProbe::HierarchyProbe(Controller& controller,
                                const ScenarioDirector& director, int time_col,
                                std::function<bool(const std::string&)> is_force_task, SimulationLog& log)
     : controller_(controller),
@@ -15,7 +15,7 @@ HierarchyProbe::HierarchyProbe(const ConfigNode& controller_config, Controller& 
       time_col_(time_col),
       phase_col_(log.addColumn("phase")),
       is_force_task_(std::move(is_force_task)),
-      task_names_(configTaskNames(controller_config)) {
+      task_names_(taskNames(controller)) {
   for (const std::string& t : task_names_) err_cols_.push_back(log.addColumn("err_" + t));
   err_source_.assign(task_names_.size(), -1);
   if (director.isGhc())

@@ -3,12 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "hierarch/sandbox/controller_config_constraints.hpp"
+#include "hierarch/sandbox/controller_queries.hpp"
 
 namespace hierarch::sandbox {
 
-JointProbe::JointProbe(const Model& model, const ConfigNode& controller, double dt, SimulationLog& log)
-    : model_(model), dt_(dt) {
+JointProbe::JointProbe(const Controller& controller, double dt, SimulationLog& log)
+    : model_(controller.model()), dt_(dt) {
+  const Model& model = controller.model();
   for (int i = 0; i < model.nq; ++i) {
     std::string name = "q" + std::to_string(i);
     for (const Body& b : model.bodies)

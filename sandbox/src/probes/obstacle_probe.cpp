@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <limits>
 
-#include "hierarch/sandbox/controller_config_constraints.hpp"
+#include "hierarch/sandbox/controller_queries.hpp"
 
 namespace hierarch::sandbox {
 
-std::unique_ptr<ObstacleProbe> ObstacleProbe::create(const Scenario& scenario, const SceneLookup& scene,
+std::unique_ptr<ObstacleProbe> ObstacleProbe::create(const Scenario& scenario, const Controller& controller, const SceneLookup& scene,
                                                      SimulationLog& log) {
   const SimulationWorld& world = scene.world();
   if (scenario.has_obstacle) {
@@ -18,7 +18,7 @@ std::unique_ptr<ObstacleProbe> ObstacleProbe::create(const Scenario& scenario, c
     return std::unique_ptr<ObstacleProbe>(new ObstacleProbe(world, scenario.obstacle_frame, link, world.object(o).normal,
                                                             world.object(o).offset, 0.0, log));
   }
-  const ConfigNode c = constraintOfType(scenario.controller, "obstacle-plane");
+  const ConfigNode c = constraintOfType(controller, "obstacle-plane");
   if (!c.valid()) return nullptr;
   const std::string frame = c.get<std::string>("frame");
   const int link = scene.link(c, frame);

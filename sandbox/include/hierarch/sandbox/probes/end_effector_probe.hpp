@@ -14,7 +14,7 @@ namespace hierarch::sandbox {
 class EndEffectorProbe : public Probe {
  public:
   /// nullptr when no frame is to be tracked (or the default one is not a robot link).
-  static std::unique_ptr<EndEffectorProbe> create(const Scenario& scenario, const std::string& obstacle_frame,
+  static std::unique_ptr<EndEffectorProbe> create(const Scenario& scenario, const Controller& controller, const std::string& obstacle_frame,
                                                   const SimulationWorld& world, SimulationLog& log);
   void recordInstant(const ProbeInstant& now, double* row) override;
   void addPlots(PlotRequest& plot) const override;

@@ -16,7 +16,7 @@ namespace hierarch::sandbox {
 class HierarchyProbe : public Probe {
  public:
   /// `is_force_task` tells which tasks get a measured force (their alphas are plotted apart).
-  HierarchyProbe(const ConfigNode& controller_config, Controller& controller, const ScenarioDirector& director,
+  HierarchyProbe(Controller& controller, const ScenarioDirector& director,
                  int time_col, std::function<bool(const std::string&)> is_force_task, SimulationLog& log);
   void recordInstant(const ProbeInstant& now, double* row) override;
   void finish(SimulationLog& log, RunMetrics& metrics) override;

@@ -14,7 +14,7 @@ namespace hierarch::sandbox {
 
 class JointProbe : public Probe {
  public:
-  JointProbe(const Model& model, const ConfigNode& controller, double dt, SimulationLog& log);
+  JointProbe(const Controller& controller, double dt, SimulationLog& log);
   void recordInstant(const ProbeInstant& now, double* row) override;
   void finish(SimulationLog& log, RunMetrics& metrics) override;
   void addPlots(PlotRequest& plot) const override;

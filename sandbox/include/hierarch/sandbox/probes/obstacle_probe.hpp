@@ -16,7 +16,8 @@ namespace hierarch::sandbox {
 class ObstacleProbe : public Probe {
  public:
   /// nullptr when the scenario has no obstacle.
-  static std::unique_ptr<ObstacleProbe> create(const Scenario& scenario, const SceneLookup& scene, SimulationLog& log);
+  static std::unique_ptr<ObstacleProbe> create(const Scenario& scenario, const Controller& controller,
+                                               const SceneLookup& scene, SimulationLog& log);
   const std::string& frame() const { return frame_; }
 
   void recordInstant(const ProbeInstant& now, double* row) override;
