@@ -85,6 +85,8 @@ add_dependencies(plugin_warnings_cli_test hierarch_cli hierarch_plugin_tasks hie
 # (HIERARCH_TEST_INSTALL_PREFIX), and an application built against the installed sandbox.
 set(HIERARCH_TEST_INSTALL_PREFIX ${CMAKE_CURRENT_BINARY_DIR}/plugin_template/work/prefix)
 add_subdirectory(plugin_template)
+# The example applications (examples/), built against that installed prefix and run.
+add_subdirectory(examples)
 if(HIERARCH_BUILD_SANDBOX)
   add_subdirectory(installed_sandbox)
 endif()
@@ -95,11 +97,12 @@ add_dependencies(qp_backends_test hierarch_plugin_qp_ipopt hierarch_plugin_qp_nl
 hierarch_allocation_test(qp_no_allocation_test qp/qp_no_allocation_test.cpp)
 
 # The controller end to end (task, constraint and solver plugins).
-hierarch_test(controller_test problem/controller_test.cpp)
-add_dependencies(controller_test hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_weighted)
 # The solver-agnostic stack, the run-time hierarchy and the task sequencer (every solver plugin).
 set(HIERARCH_ALL_SOLVERS hierarch_plugin_solver_weighted hierarch_plugin_solver_hqp hierarch_plugin_solver_ghc
   hierarch_plugin_solver_ghc_quasistatic hierarch_plugin_solver_tsid)
+hierarch_test(controller_test problem/controller_test.cpp)
+add_dependencies(controller_test hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_weighted)
+
 hierarch_test(stack_config_test problem/stack_config_test.cpp)
 add_dependencies(stack_config_test hierarch_plugin_tasks hierarch_plugin_constraints ${HIERARCH_ALL_SOLVERS})
 hierarch_test(controller_hierarchy_test problem/controller_hierarchy_test.cpp)
@@ -108,7 +111,7 @@ hierarch_test(task_sequencer_test sequencing/task_sequencer_test.cpp)
 add_dependencies(task_sequencer_test hierarch_plugin_tasks hierarch_plugin_constraints ${HIERARCH_ALL_SOLVERS})
 hierarch_allocation_test(controller_no_allocation_test problem/controller_no_allocation_test.cpp)
 target_compile_definitions(controller_no_allocation_test PRIVATE HIERARCH_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/sandbox/configs")
-add_dependencies(controller_no_allocation_test hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_weighted)
+add_dependencies(controller_no_allocation_test hierarch_plugin_tasks hierarch_plugin_constraints ${HIERARCH_ALL_SOLVERS})
 hierarch_test(solve_cli_test cli/solve_cli_test.cpp)
 target_compile_definitions(solve_cli_test PRIVATE HIERARCH_CLI="$<TARGET_FILE:hierarch_cli>"
   HIERARCH_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/sandbox/configs"

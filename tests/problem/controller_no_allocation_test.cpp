@@ -37,6 +37,25 @@ TEST(ControllerNoAllocation, HumanoidStandingOnTwoFeet) {
   EXPECT_EQ(allocationsOfTenUpdates(*controller, controller->initialState()), 0);
 }
 
+// The run-time hierarchy runs inside update(): alpha ramps (ghc), weight and
+// target ramps (weighted, hqp), a limit the solver ignores (tsid), all
+// allocation-free once scheduled.
+TEST(ControllerNoAllocation, RunTimeHierarchyRampsInEverySolver) {
+  for (const char* solver : {"ghc", "ghc-quasistatic", "weighted", "hqp", "tsid"}) {
+    SCOPED_TRACE(solver);
+    auto controller = Controller::fromFile(std::string(HIERARCH_CONFIGS_DIR) + "/kuka_lwr4.yaml", {solver, ""});
+    controller->update(controller->initialState(), 0.0);
+    controller->setHierarchy({{"elbow"}, {"end_effector"}, {"posture"}}, 0.002, 0.1);
+    controller->deleteTask("posture", 0.002, 0.1);
+    controller->rampWeight("elbow", 0.5, 0.002, 0.1);
+    VectorX target(3);
+    target << 0.4, 0.1, 0.5;
+    controller->rampTarget("end_effector", target, 0.002, 0.1);
+    controller->setPriority("elbow", "end_effector", 0.5, 0.002, 0.1);
+    EXPECT_EQ(allocationsOfTenUpdates(*controller, controller->initialState()), 0);
+  }
+}
+
 }  // namespace
 }  // namespace hierarch
 
