@@ -36,5 +36,5 @@ states:
     on_enter:
       - {at: 0, enable: {constraint: tip}}
       - {at: 0, delete: {task: end_effector, duration: 0}}
-      - {at: 0, insert: {task: ee_xy, duration: 0, level: 0}}
+      - {at: 0, insert: {task: ee_xy, duration: 0}}
       - {at: 0, set_target: {task: force, value: [-10], duration: 0.5}}

@@ -30,4 +30,4 @@ timeline:
   - at: 32
     hierarchy: {name: "1▷2▷3 (elbow inserted)", levels: [[end_effector], [elbow], [posture]], duration: 1}
   - at: 32
-    insert: {task: elbow, duration: 1, level: 1}
+    insert: {task: elbow, duration: 1}

@@ -31,7 +31,7 @@ timeline:
   - at: 32
     hierarchy: {name: "1▷2▷3 (elbow inserted)", levels: [[end_effector], [elbow], [posture]], duration: 1}
   - at: 32
-    insert: {task: elbow, duration: 1, level: 1}
+    insert: {task: elbow, duration: 1}
   # x in [-0.75, -0.45], z in [0.225, 0.375] (a figure eight in the x-z plane), period 2π s
   - at: 0
     trajectory: {task: end_effector, type: lemniscate, center: [-0.6, 0.25, 0.3], amplitude: [0.15, 0, 0.15], period: 6.283185307179586}

@@ -90,7 +90,9 @@ void parseBody(ControllerEvent& e, const std::string& kind) {
     e.kind = kind == "insert" ? ControllerEvent::Kind::Insert : ControllerEvent::Kind::Delete;
     e.task = body.get<std::string>("task");
     e.duration = nonNegative(body, "duration", 1.0);
-    if (e.kind == ControllerEvent::Kind::Insert) e.level = body.get<int>("level", -1);
+    if (body.has("level"))
+      body.failAt("level", "a deleted task comes back at its own level (the hierarchy in force); "
+                           "rearrange with a `hierarchy` event");
   }
 }
 

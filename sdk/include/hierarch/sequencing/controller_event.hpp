@@ -35,7 +35,6 @@ struct ControllerEvent {
   double duration = 0.0;
   Levels levels;
   std::map<std::string, double> weights;
-  int level = -1;  ///< insert of a new task: its level (-1: a new lowest one)
 };
 
 /// The kind's YAML key ("set_target", ..., or the custom key).
