@@ -46,8 +46,10 @@ std::unique_ptr<Controller> Controller::fromFile(const std::string& path, const 
   return fromConfig(ConfigNode::loadFile(path), overrides, registry);
 }
 
+// A function-try-block: a yaml-cpp exception from code that reads the YAML
+// tree directly (a plugin's own parsing, say) still names the file and line.
 std::unique_ptr<Controller> Controller::fromConfig(const ConfigNode& config, const ControllerOverrides& overrides,
-                                                   PluginRegistry& registry) {
+                                                   PluginRegistry& registry) try {
   if (!config.isMap()) config.fail("the configuration must be a map (robot, tasks, constraints, solver, qp)");
   // --- Robot -------------------------------------------------------------
   const ConfigNode robot = config.child("robot", "robot");
@@ -158,6 +160,8 @@ std::unique_ptr<Controller> Controller::fromConfig(const ConfigNode& config, con
   config.checkNoUnknownKeys();
   c->configureSolver();
   return c;
+} catch (const YAML::Exception& e) {
+  throw ConfigNode::yamlError(config.file(), e);
 }
 
 void Controller::addTask(const ConfigNode& node, int level) {
