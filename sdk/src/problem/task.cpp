@@ -1,10 +1,17 @@
 #include "hierarch/problem/task.hpp"
 
+#include <cmath>
+
 namespace hierarch {
+namespace {
+
+bool finiteNonNegative(const Eigen::Ref<const VectorX>& x) { return x.allFinite() && (x.array() >= 0.0).all(); }
+
+}  // namespace
 
 Task::Task(const TaskSetup& setup, int full_dimension) : name_(setup.name), full_dimension_(full_dimension) {
   weight_ = setup.config.get<double>("weight", 1.0);
-  if (!(weight_ >= 0.0)) setup.config.failAt("weight", "must be a non-negative number");
+  if (!(weight_ >= 0.0) || !std::isfinite(weight_)) setup.config.failAt("weight", "must be a finite non-negative number");
   const VectorX mask = setup.config.vector("selection", full_dimension, VectorX::Ones(full_dimension));
   for (int i = 0; i < full_dimension; ++i) {
     if (mask[i] != 0.0 && mask[i] != 1.0) setup.config.failAt("selection", "entries must be 0 or 1");
@@ -29,9 +36,11 @@ MotionTask::MotionTask(const TaskSetup& setup, int full_dimension, bool gain_map
   kd_ = gain("kd", VectorX(2.0 * kp_.cwiseMax(0.0).cwiseSqrt()));
   ki_ = gain("ki", VectorX::Zero(n));
   integral_limit_ = c.vector("integral_limit", n, VectorX::Constant(n, std::numeric_limits<double>::infinity()));
-  if ((kp_.array() < 0).any()) c.failAt("kp", "gains must be non-negative");
-  if ((kd_.array() < 0).any()) c.failAt("kd", "gains must be non-negative");
-  if ((ki_.array() < 0).any()) c.failAt("ki", "gains must be non-negative");
+  if (!finiteNonNegative(kp_)) c.failAt("kp", "gains must be finite and non-negative");
+  if (!finiteNonNegative(kd_)) c.failAt("kd", "gains must be finite and non-negative");
+  if (!finiteNonNegative(ki_)) c.failAt("ki", "gains must be finite and non-negative");
+  if ((integral_limit_.array().isNaN()).any() || (integral_limit_.array() < 0).any())
+    c.failAt("integral_limit", "must be non-negative (.inf: no limit)");
   velocity_ref_ = VectorX::Zero(n);
   acceleration_ref_ = VectorX::Zero(n);
   integral_ = VectorX::Zero(n);
@@ -41,7 +50,23 @@ MotionTask::MotionTask(const TaskSetup& setup, int full_dimension, bool gain_map
   desired_ = VectorX::Zero(n);
 }
 
+void Task::setWeight(double weight) {
+  if (!(weight >= 0.0) || !std::isfinite(weight))
+    throw ConfigError("task '" + name_ + "': setWeight: the weight must be a finite non-negative number, got " +
+                      std::to_string(weight));
+  weight_ = weight;
+}
+
 void MotionTask::setGains(const Eigen::Ref<const VectorX>& kp, const Eigen::Ref<const VectorX>& kd) {
+  auto check = [&](const char* gain, const Eigen::Ref<const VectorX>& k) {
+    const std::string where = "task '" + name() + "': setGains: " + gain;
+    if (k.size() != fullDimension())
+      throw ConfigError(where + " has " + std::to_string(k.size()) + " entries, expected " +
+                        std::to_string(fullDimension()));
+    if (!finiteNonNegative(k)) throw ConfigError(where + " must be finite and non-negative");
+  };
+  check("kp", kp);
+  check("kd", kd);
   kp_ = kp;
   kd_ = kd;
 }

@@ -37,7 +37,8 @@ class Task {
   const std::vector<int>& selectedAxes() const { return selected_; }
 
   double weight() const { return weight_; }
-  void setWeight(double weight) { weight_ = weight; }
+  /// Throws ConfigError (naming the task) for a negative or non-finite weight.
+  void setWeight(double weight);
 
   /// True for tasks on contact wrenches only (no acceleration rows).
   virtual bool isWrenchTask() const { return false; }
@@ -109,6 +110,8 @@ class MotionTask : public Task {
   /// Feed-forward velocity and acceleration of the reference (full dimension).
   void setReferenceVelocity(const Eigen::Ref<const VectorX>& velocity) { velocity_ref_ = velocity; }
   void setReferenceAcceleration(const Eigen::Ref<const VectorX>& acceleration) { acceleration_ref_ = acceleration; }
+  /// kp and kd: fullDimension() finite, non-negative entries each; throws
+  /// ConfigError (naming the task and the gain) otherwise, changing nothing.
   void setGains(const Eigen::Ref<const VectorX>& kp, const Eigen::Ref<const VectorX>& kd);
   const VectorX& kp() const { return kp_; }
   const VectorX& kd() const { return kd_; }
