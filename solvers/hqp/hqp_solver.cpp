@@ -33,6 +33,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "../max_abs_entry.hpp"
 #include "../row_space_elimination.hpp"
 #include "hierarch/problem/hierarchy_solver.hpp"
 #include "hierarch/registry/plugin_api.hpp"
@@ -61,13 +62,15 @@ struct LevelRows {
 
 class HqpSolver final : public HierarchySolver {
  public:
+  /// Each refinement step re-solves every level's QP (docs/solvers.md).
+  static constexpr int kMaxRefinementSteps = 100;
+
   explicit HqpSolver(const SolverSetup& setup) : nx_(setup.layout.size()), make_qp_(setup.make_qp) {
     regularization_ = setup.config.get<double>("regularization", 1e-9);
     if (!(regularization_ > 0.0)) setup.config.failAt("regularization", "must be positive (it keeps every level's QP strictly convex)");
     rank_tolerance_ = setup.config.get<double>("rank_tolerance", 1e-7);
     if (!(rank_tolerance_ > 0.0)) setup.config.failAt("rank_tolerance", "must be positive");
-    refinement_steps_ = setup.config.get<int>("refinement_steps", 3);
-    if (refinement_steps_ < 0) setup.config.failAt("refinement_steps", "must be >= 0");
+    refinement_steps_ = setup.config.boundedInt("refinement_steps", 3, 0, kMaxRefinementSteps);
     setup.config.has("levels");  // read by the controller into Priorities
   }
 
@@ -138,13 +141,13 @@ class HqpSolver final : public HierarchySolver {
       // x = minimum-norm solution of C x = d (pseudo-inverse through the LQ).
       AZ_.topRows(n_eq_) = C_.topRows(n_eq_);
       res_.head(n_eq_) = d_.head(n_eq_);
-      const double scale = std::max(1.0, C_.topRows(n_eq_).cwiseAbs().maxCoeff());
+      const double scale = std::max(1.0, solvers::maxAbsEntry(C_.topRows(n_eq_)));
       const int rank = solvers::eliminateRowSpace(AZ_.block(0, 0, n_eq_, nx_), Z_.block(0, 0, nx_, nx_), rank_tolerance_ * scale, perm_, work_);
       solveTrapezoidal(n_eq_, rank, c0);
       c0 += rank;
       res_.head(n_eq_).noalias() = C_.topRows(n_eq_) * x_;
-      const double violation = (res_.head(n_eq_) - d_.head(n_eq_)).cwiseAbs().maxCoeff();
-      if (!(violation <= 1e-8 * (1.0 + d_.head(n_eq_).cwiseAbs().maxCoeff()))) {
+      const double violation = solvers::maxAbsEntry(res_.head(n_eq_) - d_.head(n_eq_));
+      if (!(violation <= 1e-8 * (1.0 + solvers::maxAbsEntry(d_.head(n_eq_))))) {
         fail(out, SolveStatus::Infeasible, "the equality constraints are inconsistent");
         return;
       }
@@ -167,7 +170,7 @@ class HqpSolver final : public HierarchySolver {
       AZ_.topLeftCorner(m, r).noalias() = A_.topRows(m) * Z_.rightCols(r);
       res_.head(m).noalias() = A_.topRows(m) * x_;
       res_.head(m) -= b_.head(m);
-      const double scale = std::max(1.0, A_.topRows(m).cwiseAbs().maxCoeff());
+      const double scale = std::max(1.0, solvers::maxAbsEntry(A_.topRows(m)));
       const int rank = solvers::eliminateRowSpace(AZ_.block(0, 0, m, r), Z_.block(0, c0, nx_, r), rank_tolerance_ * scale, perm_, work_);
       for (int i = 0; i < m; ++i) work_[i] = res_[perm_[i]];
       res_.head(m) = work_.head(m);
@@ -248,7 +251,7 @@ class HqpSolver final : public HierarchySolver {
     if (status == QpStatus::Optimal) {
       for (int step = 0; step < refinement_steps_; ++step) {
         level.z = level.result.x;
-        const double pull = level.damping.head(r).cwiseProduct(level.z.head(r)).cwiseAbs().maxCoeff();
+        const double pull = solvers::maxAbsEntry(level.damping.head(r).cwiseProduct(level.z.head(r)));
         if (!(pull > 0.0)) break;
         p.g = level.g0;
         p.g.head(r) -= level.damping.head(r).cwiseProduct(level.z.head(r));
@@ -258,8 +261,8 @@ class HqpSolver final : public HierarchySolver {
           level.result.x = level.z;
           break;
         }
-        const double change = (level.result.x.head(r) - level.z.head(r)).cwiseAbs().maxCoeff();
-        if (!(change > 1e-12 * (1.0 + level.z.head(r).cwiseAbs().maxCoeff()))) break;
+        const double change = solvers::maxAbsEntry(level.result.x.head(r) - level.z.head(r));
+        if (!(change > 1e-12 * (1.0 + solvers::maxAbsEntry(level.z.head(r))))) break;
       }
     }
     level.result.iterations = iterations;

@@ -49,6 +49,7 @@
 #include <Eigen/Cholesky>
 #include <memory>
 
+#include "../max_abs_entry.hpp"
 #include "../row_space_elimination.hpp"
 #include "hierarch/model/centroidal.hpp"
 #include "hierarch/config/config_error.hpp"
@@ -180,8 +181,8 @@ class TsidSolver final : public HierarchySolver {
     if (m > 0) {
       c0 = step(m, 0);
       c_.head(m).noalias() = Ay_.topRows(m) * y_;
-      const double violation = (c_.head(m) - by_.head(m)).cwiseAbs().maxCoeff();
-      if (!(violation <= 1e-8 * (1.0 + by_.head(m).cwiseAbs().maxCoeff()))) {
+      const double violation = solvers::maxAbsEntry(c_.head(m) - by_.head(m));
+      if (!(violation <= 1e-8 * (1.0 + solvers::maxAbsEntry(by_.head(m))))) {
         out.status = SolveStatus::Infeasible;
         out.message = "the equality constraints are inconsistent";
         out.x.setZero();
@@ -237,7 +238,7 @@ class TsidSolver final : public HierarchySolver {
     Ay.rightCols(nw_) = s * a.middleCols(layout_.wrenchOffset(), nw_);
     by = s * b;
     const auto a_tau = a.middleCols(layout_.tauOffset(), na_);
-    if (na_ > 0 && a_tau.cwiseAbs().maxCoeff() != 0.0) {
+    if (na_ > 0 && solvers::maxAbsEntry(a_tau) != 0.0) {
       Ay.noalias() += s * a_tau * T_;
       by.noalias() -= s * a_tau * t_;
     }
@@ -252,7 +253,7 @@ class TsidSolver final : public HierarchySolver {
     B_.topLeftCorner(m, r).noalias() = Ay_.topRows(m) * Zr;
     c_.head(m) = by_.head(m);
     c_.head(m).noalias() -= Ay_.topRows(m) * y_;
-    const double scale = std::max(1.0, B_.topLeftCorner(m, r).cwiseAbs().maxCoeff());
+    const double scale = std::max(1.0, solvers::maxAbsEntry(B_.topLeftCorner(m, r)));
     const int rank = solvers::eliminateRowSpace(B_.block(0, 0, m, r), Z_.block(0, c0, ny_, r), rank_tolerance_ * scale, order_, scratch_);
     if (rank == 0) return c0;
     for (int i = 0; i < m; ++i) scratch_[i] = c_[order_[i]];
@@ -451,7 +452,7 @@ class TsidSolver final : public HierarchySolver {
         const auto row = w.matrix().row(k).segment(layout_.wrenchOffset(), nw_);
         bool live = w.weight() > 0.0;
         for (std::size_t i = 0; live && i < contacts.size(); ++i)
-          if (!enabled_[i] && row.segment(fo_[i], contacts[i].dimension).cwiseAbs().maxCoeff() != 0.0) live = false;
+          if (!enabled_[i] && solvers::maxAbsEntry(row.segment(fo_[i], contacts[i].dimension)) != 0.0) live = false;
         if (live) {
           Aaug_.row(r).noalias() = row * C_;
           rhs_[r] = w.vector()[k];
@@ -465,13 +466,13 @@ class TsidSolver final : public HierarchySolver {
     AW_ = Aaug_ * winv_eff_.asDiagonal();
     gram_.noalias() = AW_ * Aaug_.transpose();
     for (int k = 6; k < 6 + ne_; ++k)
-      if (Aaug_.row(k).cwiseAbs().maxCoeff() == 0.0) gram_(k, k) = 1.0;
+      if (solvers::maxAbsEntry(Aaug_.row(k)) == 0.0) gram_(k, k) = 1.0;
     gram_ldlt_.compute(gram_);
     lambda_ = gram_ldlt_.solve(rhs_);
     f_.noalias() = AW_.transpose() * lambda_;
     residual_.noalias() = Aaug_ * f_;
     residual_ -= rhs_;
-    if (!f_.allFinite() || !(residual_.cwiseAbs().maxCoeff() <= 1e-6 * (1.0 + rhs_.cwiseAbs().maxCoeff()))) return false;
+    if (!f_.allFinite() || !(solvers::maxAbsEntry(residual_) <= 1e-6 * (1.0 + solvers::maxAbsEntry(rhs_)))) return false;
     if (mode_ == Distribution::MinTorque) {
       Zf_.setIdentity();
       Awork_ = Amap_;
