@@ -22,12 +22,15 @@ namespace {
 
 class FrictionCone final : public Constraint {
  public:
+  /// More facets than this buy nothing (64 facets: the pyramid is within 0.12 %
+  /// of the cone) and cost a row each in every QP (docs/constraints.md).
+  static constexpr int kMaxFacets = 64;
+
   explicit FrictionCone(const ConstraintSetup& setup) : Constraint(setup), config_(namedConfig(setup)) {
     contact_ = config_.get<std::string>("contact");
     mu_ = config_.get<double>("mu");
     if (!(mu_ >= 0.0) || !std::isfinite(mu_)) config_.failAt("mu", "must be a non-negative number");
-    facets_ = config_.get<int>("facets", 4);
-    if (facets_ < 3) config_.failAt("facets", "needs at least 3 facets, got " + std::to_string(facets_));
+    facets_ = config_.boundedInt("facets", 4, 3, kMaxFacets);
     sign_ = readNormalSign(config_);
     has_min_ = config_.has("min_normal_force");
     if (has_min_) {

@@ -542,6 +542,35 @@ TEST(FrictionCone, DefaultFacetsAndMinimumNormalForce) {
   EXPECT_GT(violation(*c, x), 0.0);
 }
 
+TEST(FrictionCone, FacetCountsOutsideThreeToSixtyFourAreRejectedWithTheirLine) {
+  // 2147483647 facets overflowed facets + 1 (a negative resize: a crash), 1e8
+  // ran out of memory, 1e6 ran for minutes: the count is bounded.
+  Scene s("kuka_lwr4", {{"tip", "lwr_ee", 3}}, 1);
+  for (const std::string facets : {"2", "65", "1000000", "2147483647", "-3"}) {
+    SCOPED_TRACE(facets);
+    try {
+      makeConstraint(s.model, "name: fc\ntype: friction-cone\ncontact: tip\nmu: 0.5\nfacets: " + facets + "\n");
+      FAIL() << "no error";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(std::string(e.what()), "test.yaml:5: constraint 'fc': key 'facets': must be between 3 and 64, got " +
+                                           facets);
+    }
+  }
+  for (const std::string facets : {"1e8", "2147483648", "many"}) {  // not an int at all
+    SCOPED_TRACE(facets);
+    try {
+      makeConstraint(s.model, "name: fc\ntype: friction-cone\ncontact: tip\nmu: 0.5\nfacets: " + facets + "\n");
+      FAIL() << "no error";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(std::string(e.what()),
+                "test.yaml:5: constraint 'fc': key 'facets': expected an integer, got '" + facets + "'");
+    }
+  }
+  auto c = makeConstraint(s.model, "name: fc\ntype: friction-cone\ncontact: tip\nmu: 0.5\nfacets: 64\n");
+  c->setup(s.layout);
+  EXPECT_EQ(c->numInequalities(), 64);
+}
+
 // --- CoP -------------------------------------------------------------------------
 
 TEST(Cop, WrenchOfAForceAppliedInsideOrOutsideTheFoot) {

@@ -4,9 +4,8 @@ namespace hierarch {
 
 void readQpOptions(const ConfigNode& node, QpOptions& options) {
   if (!node.valid()) return;
-  options.max_iterations = node.get<int>("max_iterations", options.max_iterations);
+  options.max_iterations = node.boundedInt("max_iterations", options.max_iterations, 1, kMaxQpIterations);
   options.tolerance = node.get<double>("tolerance", options.tolerance);
-  if (options.max_iterations < 1) node.failAt("max_iterations", "must be at least 1");
   if (!(options.tolerance > 0.0)) node.failAt("tolerance", "must be positive");
 }
 

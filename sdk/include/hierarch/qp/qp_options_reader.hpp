@@ -5,7 +5,10 @@
 
 namespace hierarch {
 
-/// Reads `max_iterations` (>= 1) and `tolerance` (> 0) into options, keeping
+/// The largest `max_iterations` a configuration may ask for (docs/qp.md).
+constexpr int kMaxQpIterations = 100000;
+
+/// Reads `max_iterations` (1 .. kMaxQpIterations) and `tolerance` (> 0) into options, keeping
 /// the given values as defaults; errors name file, line and key. Does not
 /// check for unknown keys: the backend reads its own keys first.
 void readQpOptions(const ConfigNode& node, QpOptions& options);
