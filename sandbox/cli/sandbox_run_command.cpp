@@ -4,6 +4,7 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "progress_bar.hpp"
+#include "hierarch/sandbox/scenario.hpp"
 #include "hierarch/sandbox/simulation_runner.hpp"
 
 namespace hierarch::cli {
@@ -26,8 +27,9 @@ int runSandboxRun(const std::vector<std::string>& args) {
     char* end = nullptr;
     const std::string text = cl.option("--duration", "");
     options.duration = std::strtod(text.c_str(), &end);
-    if (end == text.c_str() || *end != '\0' || !(options.duration > 0.0))
-      throw UsageError("--duration expects a positive number of seconds, got '" + text + "'");
+    if (end == text.c_str() || *end != '\0' || !(options.duration > 0.0) || !(options.duration <= sandbox::kMaxScenarioDuration))
+      throw UsageError("--duration expects a positive number of seconds up to " +
+                       std::to_string(static_cast<int>(sandbox::kMaxScenarioDuration)) + ", got '" + text + "'");
   }
   options.plots = !cl.has("--no-plots");
   ProgressBar bar;

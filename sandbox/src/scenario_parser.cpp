@@ -1,5 +1,6 @@
 // loadScenario / parseScenario: the scenario YAML (docs/sandbox.md) into a Scenario.
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "hierarch/sandbox/scenario.hpp"
@@ -17,6 +18,7 @@ std::string fmt(double x) {
 
 double positive(const ConfigNode& node, const std::string& key, double fallback, bool allow_zero) {
   const double x = node.get<double>(key, fallback);
+  if (!std::isfinite(x)) node.failAt(key, "must be a finite number, got " + fmt(x));
   if (!(allow_zero ? x >= 0.0 : x > 0.0)) node.failAt(key, std::string("must be ") + (allow_zero ? ">= 0" : "> 0") + ", got " + fmt(x));
   return x;
 }
@@ -54,7 +56,7 @@ ScenarioEvent parseEvent(const ConfigNode& node, bool in_state) {
   ScenarioEvent e;
   e.node = node;
   e.at = in_state ? node.get<double>("at", 0.0) : node.get<double>("at");
-  if (!(e.at >= 0.0)) node.failAt("at", "must be >= 0");
+  if (!(e.at >= 0.0) || !std::isfinite(e.at)) node.failAt("at", "must be a finite number >= 0");
   std::vector<std::string> kinds;
   for (const char* k : kEventKinds)
     if (node.has(k)) kinds.push_back(k);
@@ -115,7 +117,7 @@ ScenarioEvent parseEvent(const ConfigNode& node, bool in_state) {
     e.kind = kind == "insert" ? ScenarioEvent::Kind::Insert : ScenarioEvent::Kind::Delete;
     e.task = body.get<std::string>("task");
     e.duration = positive(body, "duration", 1.0, true);
-    if (e.kind == ScenarioEvent::Kind::Insert) e.insert_level = body.get<int>("level", -1);
+    if (e.kind == ScenarioEvent::Kind::Insert) e.insert_level = body.boundedInt("level", -1, -1, kMaxScenarioLevel);
   }
   body.checkNoUnknownKeys();
   node.checkNoUnknownKeys();
@@ -213,13 +215,15 @@ ConfigNode controllerConfig(const ConfigNode& root, bool gravity) {
 
 }  // namespace
 
-Scenario parseScenario(const ConfigNode& root) {
+Scenario parseScenario(const ConfigNode& root) try {  // yaml-cpp errors of direct tree walks: file:line
   if (!root.isMap()) root.fail("a scenario must be a map (controller, duration, gravity, scene, timeline, states)");
   Scenario s;
   s.root = root;
   s.file = root.file();
   s.name = root.get<std::string>("name", std::filesystem::path(root.file()).stem().string());
   s.duration = positive(root, "duration", 1.0, false);
+  if (s.duration > kMaxScenarioDuration)
+    root.failAt("duration", "at most " + fmt(kMaxScenarioDuration) + " s, got " + fmt(s.duration));
   s.gravity = root.get<bool>("gravity", true);
   s.controller = controllerConfig(root, s.gravity);
   for (const ConfigNode& o : root.sequence("scene", "scene object")) s.scene.push_back(parseObject(o));
@@ -370,6 +374,8 @@ Scenario parseScenario(const ConfigNode& root) {
   s.robot_colliders = parseRobotColliders(root);  // robot_collider.cpp
   root.checkNoUnknownKeys();
   return s;
+} catch (const YAML::Exception& e) {
+  throw ConfigNode::yamlError(root.file(), e);
 }
 
 Scenario loadScenario(const std::string& path) { return parseScenario(ConfigNode::loadFile(path)); }

@@ -60,6 +60,26 @@ TEST(ScenarioParsing, UnknownTopLevelKeyNamesFileAndLine) {
   EXPECT_NE(e.find("unknown_key.yaml:3: unknown key 'durration' (did you mean 'duration'?)"), std::string::npos) << e;
 }
 
+TEST(ScenarioParsing, DurationsMustBeFiniteAndBounded) {
+  // `duration: inf` or 1e6 ran (practically) forever.
+  std::string e = loadError("inf.yaml", "duration: .inf\n");
+  EXPECT_NE(e.find("inf.yaml:2: key 'duration': must be a finite number, got inf"), std::string::npos) << e;
+  e = loadError("long.yaml", "duration: 1e6\n");
+  EXPECT_NE(e.find("long.yaml:2: key 'duration': at most 600 s, got 1e+06"), std::string::npos) << e;
+  e = loadError("nan.yaml", "duration: .nan\n");
+  EXPECT_NE(e.find("nan.yaml:2: key 'duration': must be a finite number, got nan"), std::string::npos) << e;
+  EXPECT_NO_THROW(hierarch::sandbox::loadScenario(writeScenario("max.yaml", "duration: 600\n")));
+  // Event times and ramps too.
+  e = loadError("at_inf.yaml", "duration: 1\ntimeline:\n  - at: .inf\n    delete: {task: elbow}\n");
+  EXPECT_NE(e.find("at_inf.yaml:4: "), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'at': must be a finite number >= 0"), std::string::npos) << e;
+  e = loadError("ramp_inf.yaml", "duration: 1\ntimeline:\n  - at: 0.5\n    delete: {task: elbow, duration: .inf}\n");
+  EXPECT_NE(e.find("ramp_inf.yaml:5: "), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'duration': must be a finite number, got inf"), std::string::npos) << e;
+  e = loadError("level.yaml", "duration: 1\ntimeline:\n  - at: 0.5\n    insert: {task: elbow, level: 2147483647}\n");
+  EXPECT_NE(e.find("key 'level': must be between -1 and 1000, got 2147483647"), std::string::npos) << e;
+}
+
 TEST(ScenarioParsing, UnknownEventKeyAndKind) {
   std::string e = loadError("event_key.yaml", "timeline:\n  - at: 1\n    transition: {task_i: elbow, task_j: posture, to: 1, duraton: 1}\n");
   EXPECT_NE(e.find("event_key.yaml:4: "), std::string::npos) << e;

@@ -96,6 +96,13 @@ struct ArmForceSpec {
   ConfigNode node;
 };
 
+/// The longest scenario (`duration:` or --duration), in simulated seconds
+/// (docs/sandbox.md): the papers' scenarios run 10-40 s; a typo such as 1e6
+/// must not run for days.
+constexpr double kMaxScenarioDuration = 600.0;
+/// The deepest priority level an `insert` event may name (-1: a new lowest level).
+constexpr int kMaxScenarioLevel = 1000;
+
 struct Scenario {
   std::string file;
   std::string name;           ///< `name:` or the file's stem
