@@ -174,5 +174,49 @@ TEST(UrdfModelBuilder, UnknownFrameAndJointSuggestTheClosestName) {
   EXPECT_TRUE(model.hasFrame("tool"));
 }
 
+// A loop or a self-parented link used to recurse until the stack overflowed.
+std::string joint(const std::string& name, const std::string& parent, const std::string& child) {
+  return "<joint name='" + name + "' type='revolute'><parent link='" + parent + "'/><child link='" + child +
+         "'/><axis xyz='0 0 1'/><limit lower='-1' upper='1' effort='1' velocity='1'/></joint>";
+}
+
+TEST(UrdfModelBuilder, ALinkThatIsItsOwnParentNamesTheJointAndTheLink) {
+  const std::string message = errorOf(minimalRobot("<link name='base'/><link name='a'/>" + joint("j1", "base", "a") +
+                                                   joint("spin", "a", "a")));
+  EXPECT_NE(message.find("bad.urdf"), std::string::npos) << message;
+  EXPECT_NE(message.find("'a'"), std::string::npos) << message;
+  EXPECT_NE(message.find("own parent"), std::string::npos) << message;
+}
+
+TEST(UrdfModelBuilder, AKinematicLoopNamesTheLinkReachedTwice) {
+  // base -> a -> b -> c -> a: a URDF describes trees only.
+  const std::string message =
+      errorOf(minimalRobot("<link name='base'/><link name='a'/><link name='b'/><link name='c'/>" +
+                           joint("j1", "base", "a") + joint("j2", "a", "b") + joint("j3", "b", "c") +
+                           joint("back", "c", "a")));
+  EXPECT_NE(message.find("bad.urdf"), std::string::npos) << message;
+  EXPECT_NE(message.find("loop"), std::string::npos) << message;
+  EXPECT_NE(message.find("'a'"), std::string::npos) << message;
+}
+
+TEST(UrdfModelBuilder, AChainDeeperThanTheMaximumIsRefused) {
+  std::string links = "<link name='l0'/>", joints;
+  for (int i = 1; i <= kMaxTreeDepth + 1; ++i) {
+    links += "<link name='l" + std::to_string(i) + "'/>";
+    joints += joint("j" + std::to_string(i), "l" + std::to_string(i - 1), "l" + std::to_string(i));
+  }
+  const std::string message = errorOf(minimalRobot(links + joints));
+  EXPECT_NE(message.find("bad.urdf: link 'l1000' is more than 1000 joints deep"), std::string::npos) << message;
+}
+
+TEST(UrdfModelBuilder, ADirectoryIsNamedAsSuch) {
+  try {
+    buildModelFromUrdfFile(HIERARCH_TEST_DATA_DIR);
+    FAIL() << "a directory loaded as a URDF";
+  } catch (const ModelError& e) {
+    EXPECT_EQ(std::string(e.what()), std::string(HIERARCH_TEST_DATA_DIR) + ": is a directory, not a URDF file");
+  }
+}
+
 }  // namespace
 }  // namespace hierarch

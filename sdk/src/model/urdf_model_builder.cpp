@@ -4,7 +4,9 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <urdf_parser/urdf_parser.h>
 
@@ -146,6 +148,13 @@ class TreeBuilder {
 
   void visitLink(const urdf::LinkConstSharedPtr& link, int body, const Transform& body_M_link,
                  FrameKind kind) {
+    // A URDF is a tree: a link reached twice closes a loop, which would
+    // otherwise recurse without end.
+    if (!visited_links_.insert(link->name).second)
+      fail("link '" + link->name + "' is reached twice: the URDF has a kinematic loop (a URDF must be a tree)");
+    if (++depth_ > kMaxTreeDepth)
+      fail("link '" + link->name + "' is more than " + std::to_string(kMaxTreeDepth) +
+           " joints deep from the root (the largest depth supported)");
     Frame frame;
     frame.name = link->name;
     frame.body = body;
@@ -156,8 +165,13 @@ class TreeBuilder {
     model_.frames.push_back(frame);
 
     for (const urdf::JointSharedPtr& joint : link->child_joints) {
+      if (joint->child_link_name == link->name)
+        fail("joint '" + joint->name + "': link '" + link->name + "' is its own parent");
       const urdf::LinkConstSharedPtr child = urdf_.getLink(joint->child_link_name);
       if (!child) fail("joint '" + joint->name + "': child link '" + joint->child_link_name + "' not found");
+      if (visited_links_.count(child->name) != 0)
+        fail("joint '" + joint->name + "': link '" + child->name +
+             "' is already in the tree: the URDF has a kinematic loop (a URDF must be a tree)");
       const Transform placement = body_M_link * toTransform(joint->parent_to_joint_origin_transform);
       switch (joint->type) {
         case urdf::Joint::FIXED:
@@ -190,6 +204,7 @@ class TreeBuilder {
           fail("joint '" + joint->name + "': unknown joint type");
       }
     }
+    --depth_;
   }
 
  bool isKeptFixed(const std::string& joint_name) const {
@@ -217,6 +232,8 @@ class TreeBuilder {
   Model& model_;
   std::vector<std::string> kept_fixed_;
   std::vector<double> lower_, upper_, velocity_, effort_;
+  std::set<std::string> visited_links_;
+  int depth_ = 0;
 };
 
 }  // namespace
@@ -256,6 +273,8 @@ Model buildModelFromUrdfString(const std::string& xml, const UrdfModelOptions& o
 }
 
 Model buildModelFromUrdfFile(const std::string& path, const UrdfModelOptions& options) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw ModelError(path + ": is a directory, not a URDF file");
   std::ifstream file(path);
   if (!file) throw ModelError(path + ": cannot open the file");
   std::stringstream content;

@@ -8,6 +8,10 @@
 
 namespace hierarch {
 
+/// The deepest chain of links (root to leaf) a URDF may have: the builder
+/// walks the tree recursively, and real robots are a few tens deep.
+constexpr int kMaxTreeDepth = 1000;
+
 struct UrdfModelOptions {
   enum class Base { Auto, Fixed, Floating };
   /// Auto: fixed when the root link is called "world", floating otherwise.
@@ -23,8 +27,10 @@ struct UrdfModelOptions {
 
 /// Throws ModelError naming the file and the link or joint at fault when the
 /// file is missing or malformed, an inertia is not physical, or a joint type
-/// is not supported (floating and planar joints inside the tree), or a name
-/// in options.sensor_joints is not a fixed joint.
+/// is not supported (floating and planar joints inside the tree), a name
+/// in options.sensor_joints is not a fixed joint, the links form a loop (or a
+/// link is its own parent), or the tree is deeper than kMaxTreeDepth.
+/// A directory or unreadable path is a ModelError too.
 Model buildModelFromUrdfFile(const std::string& path, const UrdfModelOptions& options = {});
 Model buildModelFromUrdfString(const std::string& xml, const UrdfModelOptions& options = {},
                                const std::string& source_name = "<string>");
