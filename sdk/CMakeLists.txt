@@ -19,6 +19,7 @@ add_library(hierarch SHARED
   # configuration and registry
   src/config/closest_name.cpp
   src/config/config_node.cpp
+  src/registry/elf_layout_check.cpp
   src/registry/plugin_registry.cpp
   # control problem
   src/problem/variable_layout.cpp

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,7 @@ const std::string kDupB = HIERARCH_TEST_PLUGIN_DUP_B;
 const std::string kAbi999 = HIERARCH_TEST_PLUGIN_ABI999;
 const std::string kNoEntry = HIERARCH_TEST_PLUGIN_NO_ENTRY;
 const std::string kNullInfo = HIERARCH_TEST_PLUGIN_NULL_INFO;
+const std::string kThrowing = HIERARCH_TEST_PLUGIN_THROWING;
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
@@ -223,6 +225,41 @@ TEST(PluginRegistry, LoadingTheSameLibraryTwiceIsANoOp) {
   }
 }
 
+TEST(PluginRegistry, ATruncatedLibraryIsRefusedBeforeTheLoaderMapsIt) {
+  // A real plugin cut at several lengths: the loader would map segments past
+  // the end of the file and the process would die of SIGBUS.
+  ScratchDirectory scratch;
+  std::ifstream in(kDupA, std::ios::binary);
+  const std::string whole((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(whole.size(), 4096u);
+  PluginRegistry registry;
+  for (const std::size_t length : {std::size_t{40}, std::size_t{200}, whole.size() / 2, whole.size() - 1}) {
+    SCOPED_TRACE(length);
+    const std::string cut = (scratch.path / ("hierarch-plugin-cut-" + std::to_string(length) + ".so")).string();
+    std::ofstream(cut, std::ios::binary) << whole.substr(0, length);
+    const std::string error = registryError([&] { registry.loadLibrary(cut); });
+    EXPECT_TRUE(contains(error, "plugin '" + cut + "' failed to load: truncated")) << error;
+  }
+  EXPECT_TRUE(registry.taskTypes().empty());
+  // The whole file still loads.
+  const std::string copy = (scratch.path / "hierarch-plugin-copy.so").string();
+  std::ofstream(copy, std::ios::binary) << whole;
+  EXPECT_NO_THROW(registry.loadLibrary(copy));
+  EXPECT_TRUE(hasType(registry.taskTypes(), "only-in-a"));
+}
+
+TEST(PluginRegistry, ARegistrationFunctionThatThrowsIsALoadErrorAndRegistersNothing) {
+  PluginRegistry registry;
+  registry.loadLibrary(kDupA);
+  const std::string error = registryError([&] { registry.loadLibrary(kThrowing); });
+  EXPECT_TRUE(contains(error, "plugin '" + kThrowing + "': its registration function threw: "
+                              "cannot find my calibration table (none of its types is registered)")) << error;
+  EXPECT_FALSE(hasType(registry.taskTypes(), "half-registered-task"));
+  EXPECT_TRUE(hasType(registry.taskTypes(), "only-in-a"));  // what was there stays
+  // Not recorded as loaded: a second attempt fails the same way.
+  EXPECT_TRUE(contains(registryError([&] { registry.loadLibrary(kThrowing); }), "registration function threw"));
+}
+
 TEST(PluginRegistry, SearchPathFailuresAreRecordedAndNeverFatal) {
   ScratchDirectory scratch;
   std::ofstream(scratch.path / "hierarch-plugin-garbage.so") << "not a library\n";
@@ -248,6 +285,10 @@ TEST(PluginRegistry, SearchPathFailuresAreRecordedAndNeverFatal) {
   ASSERT_EQ(no_entry.size(), 1u) << allErrors(registry);
   EXPECT_TRUE(contains(no_entry[0], "no entry point")) << no_entry[0];
   EXPECT_EQ(errorsMentioning(registry, fileName(kNullInfo)).size(), 1u) << allErrors(registry);
+  const std::vector<std::string> throwing = errorsMentioning(registry, fileName(kThrowing));
+  ASSERT_EQ(throwing.size(), 1u) << allErrors(registry);
+  EXPECT_TRUE(contains(throwing[0], "registration function threw")) << throwing[0];
+  EXPECT_FALSE(hasType(registry.taskTypes(), "half-registered-task"));
   const std::vector<std::string> garbage = errorsMentioning(registry, "hierarch-plugin-garbage.so");
   ASSERT_EQ(garbage.size(), 1u) << allErrors(registry);
   EXPECT_TRUE(contains(garbage[0], "failed to load")) << garbage[0];

@@ -5,8 +5,11 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <iterator>
 #include <mutex>
+#include <stdexcept>
 
+#include "elf_layout_check.hpp"
 #include "hierarch/config/closest_name.hpp"
 #include "hierarch/qp/builtin_qp_backends.hpp"
 #include "hierarch/qp/qp_backend.hpp"
@@ -34,6 +37,11 @@ std::vector<std::string> keysOf(const Map& table) {
   std::vector<std::string> out;
   for (const auto& kv : table) out.push_back(kv.first);
   return out;
+}
+
+template <typename Map>
+void eraseProvidedBy(Map& table, const std::string& provider) {
+  for (auto it = table.begin(); it != table.end();) it = it->second.provider == provider ? table.erase(it) : std::next(it);
 }
 
 std::string libraryDirectory() {
@@ -96,6 +104,9 @@ void PluginRegistry::loadLibrary(const std::string& path) {
   const std::string canonical = fs::weakly_canonical(path, ec).string();
   const std::string key = canonical.empty() ? path : canonical;
   if (std::find(loaded_files_.begin(), loaded_files_.end(), key) != loaded_files_.end()) return;
+  // A truncated library would be mapped and then fault (SIGBUS) on first touch.
+  const std::string layout = elfLayoutProblem(path);
+  if (!layout.empty()) throw RegistryError("plugin '" + path + "' failed to load: " + layout);
   // Plugins stay loaded for the life of the process: objects they created may outlive any registry.
   void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (handle == nullptr) {
@@ -119,10 +130,28 @@ void PluginRegistry::loadLibrary(const std::string& path) {
     throw RegistryError("plugin '" + path + "' was built against plugin ABI " + std::to_string(abi) +
                         ", this SDK has ABI " + std::to_string(HIERARCH_PLUGIN_ABI_VERSION) + ": rebuild the plugin");
   }
-  loaded_files_.push_back(key);
   current_provider_ = fs::path(path).filename().string();
-  info->register_factories(*this);
+  std::string failure;
+  try {
+    info->register_factories(*this);
+  } catch (const std::exception& e) {
+    failure = e.what();
+  } catch (...) {
+    failure = "an exception that is not a std::exception";
+  }
+  if (!failure.empty()) {
+    // Nothing of a half-registered plugin stays; the library itself stays
+    // mapped (code of a registration that threw may still be referenced).
+    eraseProvidedBy(tasks_, current_provider_);
+    eraseProvidedBy(constraints_, current_provider_);
+    eraseProvidedBy(solvers_, current_provider_);
+    eraseProvidedBy(qp_backends_, current_provider_);
+    current_provider_ = "built-in";
+    throw RegistryError("plugin '" + path + "': its registration function threw: " + failure +
+                        " (none of its types is registered)");
+  }
   current_provider_ = "built-in";
+  loaded_files_.push_back(key);
 }
 
 template <typename Factory>
