@@ -2,6 +2,8 @@
 // QP overrides, and errors naming file, line and key.
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include "support/cli_runner.hpp"
 
 namespace {
@@ -57,6 +59,44 @@ TEST(SolveCli, MalformedYamlNamesFileAndLine) {
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.output.find("hierarch_cli_test_malformed.yaml:"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("YAML syntax error"), std::string::npos) << run.output;
+}
+
+TEST(SolveCli, AnUnknownKeyInTheStateFileIsRejected) {
+  // `joint:` for `joints:` used to solve at the neutral state without a word.
+  const std::string state = writeTempFile("typo_state.yaml", "joint:\n  lwr_joint_2: 0.3\n");
+  const CliRun run = runCli("solve " + kKuka + " --state " + state);
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("hierarch_cli_test_typo_state.yaml:1: unknown key 'joint' (did you mean 'joints'?)"),
+            std::string::npos) << run.output;
+}
+
+TEST(SolveCli, ADirectoryAsTheConfigurationIsNamedAsSuch) {
+  const std::string dir = HIERARCH_CONFIGS_DIR;
+  CliRun run = runCli("solve " + dir);
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find(dir + ": is a directory, not a YAML file"), std::string::npos) << run.output;
+  run = runCli("solve " + kKuka + " --state " + dir);
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find(dir + ": is a directory, not a YAML file"), std::string::npos) << run.output;
+}
+
+TEST(SolveCli, AHugeFrictionConeFacetCountIsAConfigurationError) {
+  // 2147483647 facets crashed the command (a negative resize after overflow).
+  std::ifstream in(std::string(HIERARCH_CONFIGS_DIR) + "/humanoid32_standing.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::size_t at = yaml.find("facets: 4");
+  ASSERT_NE(at, std::string::npos);
+  yaml.replace(at, 9, "facets: 2147483647");
+  const std::size_t urdf = yaml.find("../models/");
+  ASSERT_NE(urdf, std::string::npos);
+  yaml.replace(urdf, 10, std::string(HIERARCH_CONFIGS_DIR) + "/../models/");
+  const std::string config = writeTempFile("facets.yaml", yaml);
+  const CliRun run = runCli("solve " + config);
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("constraint 'left_friction': key 'facets': must be between 3 and 64, got 2147483647"),
+            std::string::npos) << run.output;
 }
 
 }  // namespace
