@@ -26,8 +26,33 @@ function(hierarch_test name)
   endif()
 endfunction()
 
+# hierarch_sdk_test(name sources...): a test of the SDK and its plugins alone
+# (no Bullet sandbox, no command line). The sanitizer job (.ci/sanitize.sh)
+# builds and runs these; the target hierarch_sdk_tests
+# builds them all; their ctest label is `sdk`.
+add_custom_target(hierarch_sdk_tests)
+function(hierarch_sdk_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE hierarch_test_support GTest::gtest_main hierarch_warnings)
+  target_compile_definitions(${name} PRIVATE HIERARCH_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/sandbox/configs")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sdk)
+  add_dependencies(${name} hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_weighted
+                   hierarch_plugin_solver_hqp hierarch_plugin_solver_tsid hierarch_plugin_solver_ghc
+                   hierarch_plugin_solver_ghc_quasistatic hierarch_plugin_qp_ipopt hierarch_plugin_qp_nlopt)
+  add_dependencies(hierarch_sdk_tests ${name})
+endfunction()
+
+# Hostile input (issues 12 and 14): the readers, the setters, empty blocks in
+# the solvers, and a seeded mutation test of configurations, states and URDFs.
+hierarch_sdk_test(config_node_test config/config_node_test.cpp)
+hierarch_sdk_test(task_setters_test problem/task_setters_test.cpp)
+hierarch_sdk_test(robot_state_reader_test problem/robot_state_reader_test.cpp)
+hierarch_sdk_test(max_abs_entry_test solvers/max_abs_entry_test.cpp)
+hierarch_sdk_test(fixed_base_solvers_test solvers/fixed_base_solvers_test.cpp)
+hierarch_sdk_test(reader_mutation_test fuzz/reader_mutation_test.cpp)
+
 hierarch_test(spatial_test model/spatial_test.cpp)
-hierarch_test(urdf_model_builder_test model/urdf_model_builder_test.cpp)
+hierarch_sdk_test(urdf_model_builder_test model/urdf_model_builder_test.cpp)
 hierarch_test(configuration_test model/configuration_test.cpp)
 hierarch_test(dynamics_identities_test model/dynamics_identities_test.cpp)
 hierarch_test(bullet_oracle_test model/bullet_oracle_test.cpp)
@@ -48,11 +73,11 @@ target_compile_definitions(model_cli_test PRIVATE HIERARCH_CLI="$<TARGET_FILE:hi
 add_dependencies(model_cli_test hierarch_cli)
 
 # Problem formulation: tasks (plugins loaded by the registry at run time).
-hierarch_test(task_rows_test tasks/task_rows_test.cpp)
+hierarch_sdk_test(task_rows_test tasks/task_rows_test.cpp)
 add_dependencies(task_rows_test hierarch_plugin_tasks)
 
 # Constraints (the `constraints` plugin, loaded by the registry at run time).
-hierarch_test(constraint_rows_test constraints/constraint_rows_test.cpp)
+hierarch_sdk_test(constraint_rows_test constraints/constraint_rows_test.cpp)
 add_dependencies(constraint_rows_test hierarch_plugin_constraints)
 hierarch_allocation_test(constraint_no_allocation_test constraints/constraint_no_allocation_test.cpp)
 add_dependencies(constraint_no_allocation_test hierarch_plugin_constraints)
