@@ -178,7 +178,7 @@ TEST(ReaderMutation, StateFile) {
 }
 
 TEST(ReaderMutation, Urdf) {
-  for (const std::string path : {test::testDataFile("three_link.urdf"), test::projectModel("kuka_lwr4")}) {
+  for (const std::string& path : {test::testDataFile("three_link.urdf"), test::projectModel("kuka_lwr4")}) {
     const std::string xml = readFile(path);
     fuzz(path, xml, true, 30, [&](const std::string& text) {
       const Model model = buildModelFromUrdfString(text, {}, path);

@@ -29,7 +29,7 @@ TEST(MaxAbsEntry, NonEmptyExpressionsGiveTheLargestMagnitude) {
        3.0, 0.5, -4.0;
   EXPECT_EQ(solvers::maxAbsEntry(a), 7.5);
   EXPECT_EQ(solvers::maxAbsEntry(a.row(1)), 4.0);
-  EXPECT_EQ(solvers::maxAbsEntry(a.col(0) - a.col(2)), 1.0);
+  EXPECT_EQ(solvers::maxAbsEntry(a.col(0) - a.col(2)), 7.0);  // (-1, 7)
 }
 
 }  // namespace
