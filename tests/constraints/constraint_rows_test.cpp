@@ -688,7 +688,7 @@ TEST(ConstraintConfig, MissingAndBadKeys) {
       {"name: foot\ntype: contact\nframe: l_sole\n", "test.yaml:1: constraint 'foot': missing required key 'contact_type'"},
       {"name: fc\ntype: friction-cone\ncontact: c\n", "test.yaml:1: constraint 'fc': missing required key 'mu'"},
       {"name: fc\ntype: friction-cone\ncontact: c\nmu: 0.5\nfacets: 2\n",
-       "test.yaml:5: constraint 'fc': key 'facets': needs at least 3 facets"},
+       "test.yaml:5: constraint 'fc': key 'facets': must be between 3 and 64, got 2"},
       {"name: fc\ntype: friction-cone\ncontact: c\nmu: -1\n", "test.yaml:4: constraint 'fc': key 'mu'"},
       {"name: cop\ntype: cop\ncontact: c\nx: [0.1, -0.1]\ny: [-0.1, 0.1]\n", "test.yaml:4: constraint 'cop': key 'x'"},
       {"name: cop\ntype: cop\ncontact: c\nx: [-0.1, 0.1]\n", "test.yaml:1: constraint 'cop': missing required key 'y'"},
