@@ -4,8 +4,8 @@
 # on: Eigen's bounds and size checks run too) and runs them. Those tests
 # (tests/CMakeLists.txt, hierarch_sdk_test) need neither the Bullet sandbox nor
 # the command line: the readers, the setters, the solvers on a fixed base, the
-# plugin registry, the URDF builder and the seeded mutation test of
-# configurations, states and URDFs. Neither the sandbox nor the benchmarks are
+# plugin registry, the URDF builder, the task and constraint rows and the
+# seeded mutation test of configurations, states and URDFs. Neither the sandbox nor the benchmarks are
 # built. Exit code: non-zero on any failure or sanitizer report.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
