@@ -546,17 +546,20 @@ TEST(Hqp, BarelySeenDirectionsNeverMakeALevelQpInvalid) {
   }
 }
 
-// A non-finite target is reported as such, not passed to a level QP.
-TEST(Hqp, NonFiniteTaskRowsAreReportedBeforeAnyQp) {
+// An infinite weight (which made the task rows non-finite) is refused where it
+// is set (Task::setWeight, issue 12), so it never reaches a level QP; the
+// controller still solves with the weight it had.
+TEST(Hqp, NonFiniteWeightsAreRefusedBeforeAnyQp) {
   Random rnd(32);
   ProblemSpec spec;
   int num_tasks = 0;
   auto c = Controller::fromConfig(ConfigNode::loadString(makeYaml(spec, rnd, num_tasks, 1), "nan.yaml"));
   const RobotState s = randomState(*c, false, rnd);
-  c->setTaskWeight("posture", INFINITY);
+  const double before = c->task("posture").weight();
+  EXPECT_THROW(c->setTaskWeight("posture", INFINITY), ConfigError);
+  EXPECT_EQ(c->task("posture").weight(), before);
   const Command& cmd = c->update(s, 0.0);
-  EXPECT_NE(cmd.status, SolveStatus::Optimal);
-  EXPECT_EQ(cmd.message.find("invalid-input"), std::string::npos) << cmd.message;
+  EXPECT_EQ(cmd.status, SolveStatus::Optimal) << cmd.message;
 }
 
 // --- TSID equals HQP level by level ------------------------------------------
