@@ -206,7 +206,9 @@ TEST(UrdfModelBuilder, AChainDeeperThanTheMaximumIsRefused) {
     joints += joint("j" + std::to_string(i), "l" + std::to_string(i - 1), "l" + std::to_string(i));
   }
   const std::string message = errorOf(minimalRobot(links + joints));
-  EXPECT_NE(message.find("bad.urdf: link 'l1000' is more than 1000 joints deep"), std::string::npos) << message;
+  const std::string expected = "bad.urdf: link 'l" + std::to_string(kMaxTreeDepth) + "' is more than " +
+                               std::to_string(kMaxTreeDepth) + " joints deep";
+  EXPECT_NE(message.find(expected), std::string::npos) << message;
 }
 
 TEST(UrdfModelBuilder, ADirectoryIsNamedAsSuch) {

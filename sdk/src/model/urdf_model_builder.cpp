@@ -251,6 +251,14 @@ Model buildModelFromUrdfString(const std::string& xml, const UrdfModelOptions& o
     throw ModelError(source_name + ": not a valid URDF" +
                      (diagnosis.empty() ? std::string() : " (urdfdom: " + diagnosis + ")"));
   }
+  // urdfdom links own their children through shared pointers: a kinematic
+  // loop in the file is a reference cycle that would leak the whole model.
+  struct ChildLinksReleaser {
+    urdf::ModelInterface& model;
+    ~ChildLinksReleaser() {
+      for (auto& entry : model.links_) entry.second->child_links.clear();
+    }
+  } releaser{*urdf};
   const urdf::LinkConstSharedPtr root = urdf->getRoot();
   if (!root) throw ModelError(source_name + ": URDF has no root link");
 

@@ -9,8 +9,8 @@
 namespace hierarch {
 
 /// The deepest chain of links (root to leaf) a URDF may have: the builder
-/// walks the tree recursively, and real robots are a few tens deep.
-constexpr int kMaxTreeDepth = 1000;
+/// walks the tree recursively (256 levels stay within the stack even in a sanitizer build), and real robots are a few tens deep.
+constexpr int kMaxTreeDepth = 256;
 
 struct UrdfModelOptions {
   enum class Base { Auto, Fixed, Floating };
