@@ -21,6 +21,7 @@ add_library(hierarch SHARED
   src/config/config_node.cpp
   # JSON output (metrics.json, the command line's --json)
   src/io/json_writer.cpp
+  src/registry/elf_layout_check.cpp
   src/registry/plugin_registry.cpp
   # control problem
   src/problem/variable_layout.cpp

@@ -1,5 +1,6 @@
 // loadScenario / parseScenario: the scenario YAML (docs/sandbox.md) into a Scenario.
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "hierarch/sandbox/scenario.hpp"
@@ -15,6 +16,7 @@ std::string fmt(double x) {
 
 double positive(const ConfigNode& node, const std::string& key, double fallback, bool allow_zero) {
   const double x = node.get<double>(key, fallback);
+  if (!std::isfinite(x)) node.failAt(key, "must be a finite number, got " + fmt(x));
   if (!(allow_zero ? x >= 0.0 : x > 0.0)) node.failAt(key, std::string("must be ") + (allow_zero ? ">= 0" : "> 0") + ", got " + fmt(x));
   return x;
 }
@@ -147,6 +149,8 @@ Scenario parseScenario(const ConfigNode& root) {
   s.file = root.file();
   s.name = root.get<std::string>("name", std::filesystem::path(root.file()).stem().string());
   s.duration = positive(root, "duration", 1.0, false);
+  if (s.duration > kMaxScenarioDuration)
+    root.failAt("duration", "at most " + fmt(kMaxScenarioDuration) + " s, got " + fmt(s.duration));
   s.gravity = root.get<bool>("gravity", true);
   s.controller = controllerConfig(root, s.gravity);
   for (const ConfigNode& o : root.sequence("scene", "scene object")) s.scene.push_back(parseObject(o));
@@ -281,6 +285,8 @@ Scenario parseScenario(const ConfigNode& root) {
   s.robot_colliders = parseRobotColliders(root);  // robot_collider.cpp
   root.checkNoUnknownKeys();
   return s;
+} catch (const YAML::Exception& e) {
+  throw ConfigNode::yamlError(root.file(), e);
 }
 
 Scenario loadScenario(const std::string& path) { return parseScenario(ConfigNode::loadFile(path)); }
