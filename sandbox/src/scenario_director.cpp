@@ -1,18 +1,8 @@
 #include "hierarch/sandbox/scenario_director.hpp"
 
 #include <algorithm>
-#include <cstdio>
 
 namespace hierarch::sandbox {
-namespace {
-
-std::string fmt(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", x);
-  return buf;
-}
-
-}  // namespace
 
 ScenarioDirector::ScenarioDirector(const Scenario& scenario, Controller& controller, SimulationWorld& world)
     : scenario_(scenario), controller_(controller), world_(world) {

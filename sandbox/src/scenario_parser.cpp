@@ -142,7 +142,7 @@ TrajectorySpec trajectoryOf(const ScenarioEvent& e) {
   return t;
 }
 
-Scenario parseScenario(const ConfigNode& root) {
+Scenario parseScenario(const ConfigNode& root) try {  // yaml-cpp errors of direct tree walks: file:line
   if (!root.isMap()) root.fail("a scenario must be a map (controller, duration, gravity, scene, timeline, states)");
   Scenario s;
   s.root = root;

@@ -72,12 +72,12 @@ TEST(ScenarioParsing, DurationsMustBeFiniteAndBounded) {
   // Event times and ramps too.
   e = loadError("at_inf.yaml", "duration: 1\ntimeline:\n  - at: .inf\n    delete: {task: elbow}\n");
   EXPECT_NE(e.find("at_inf.yaml:4: "), std::string::npos) << e;
-  EXPECT_NE(e.find("key 'at': must be a finite number >= 0"), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'at': must be finite and >= 0"), std::string::npos) << e;
   e = loadError("ramp_inf.yaml", "duration: 1\ntimeline:\n  - at: 0.5\n    delete: {task: elbow, duration: .inf}\n");
   EXPECT_NE(e.find("ramp_inf.yaml:5: "), std::string::npos) << e;
-  EXPECT_NE(e.find("key 'duration': must be a finite number, got inf"), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'duration': must be finite and >= 0, got inf"), std::string::npos) << e;
   e = loadError("level.yaml", "duration: 1\ntimeline:\n  - at: 0.5\n    insert: {task: elbow, level: 2147483647}\n");
-  EXPECT_NE(e.find("key 'level': must be between -1 and 1000, got 2147483647"), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'level': a deleted task comes back at its own level"), std::string::npos) << e;
 }
 
 TEST(ScenarioParsing, UnknownEventKeyAndKind) {
