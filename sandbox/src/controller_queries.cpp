@@ -4,12 +4,6 @@
 
 namespace hierarch::sandbox {
 
-std::vector<std::string> taskNames(const Controller& controller) {
-  std::vector<std::string> names;
-  for (int i = 0; i < controller.numTasks(); ++i) names.push_back(controller.taskConfig(i).get<std::string>("name"));
-  return names;
-}
-
 std::string taskKey(const Controller& controller, const std::string& task, const std::string& key) {
   const int i = controller.taskIndex(task);
   if (i < 0) return "";

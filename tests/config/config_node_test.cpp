@@ -2,6 +2,8 @@
 // every yaml-cpp conversion problem becomes a ConfigError naming file, line,
 // item and key, bounded integers, and a directory given as a file.
 #include <gtest/gtest.h>
+
+#include "support/config_error_message.hpp"
 #include <unistd.h>
 
 #include <filesystem>
@@ -12,18 +14,7 @@
 namespace hierarch {
 namespace {
 
-/// The message of the ConfigError `f` throws; fails the test when it throws none
-/// (any other exception escapes and fails the test too).
-template <typename F>
-std::string configError(F&& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected a ConfigError";
-  return "";
-}
+using test::configError;
 
 const char* const kTwoItems =
     "first:\n"

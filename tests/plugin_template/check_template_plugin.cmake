@@ -8,28 +8,12 @@
 # the tools' output on any problem. Both directories are wiped first.
 cmake_minimum_required(VERSION 3.25)
 
-foreach(var HIERARCH_BUILD_DIR HIERARCH_SOURCE_DIR TEMPLATE_SOURCE_DIR PREFIX TEMPLATE_BUILD_DIR)
-  if(NOT DEFINED ${var} OR "${${var}}" STREQUAL "")
-    message(FATAL_ERROR "check_template_plugin.cmake: -D${var}=... is required")
-  endif()
-endforeach()
+include(${CMAKE_CURRENT_LIST_DIR}/../support/against_installed_prefix.cmake)
+require_variables(check_template_plugin.cmake HIERARCH_BUILD_DIR HIERARCH_SOURCE_DIR TEMPLATE_SOURCE_DIR PREFIX
+                  TEMPLATE_BUILD_DIR)
 if(NOT BUILD_CONFIG)
   set(BUILD_CONFIG Release)
 endif()
-
-# run(<step> <command...>): runs a command, fails with its output.
-function(run step)
-  execute_process(COMMAND ${ARGN}
-    RESULT_VARIABLE result
-    OUTPUT_VARIABLE output
-    ERROR_VARIABLE output)
-  if(NOT result EQUAL 0)
-    string(REPLACE ";" " " command "${ARGN}")
-    message(FATAL_ERROR "${step} failed (${result}):\n  ${command}\n${output}")
-  endif()
-  set(last_output "${output}" PARENT_SCOPE)
-  message(STATUS "${step}: ok")
-endfunction()
 
 function(expect_file path)
   if(NOT EXISTS "${path}")

@@ -3,6 +3,8 @@
 // and wrong sizes are ConfigErrors naming the task, and change nothing.
 #include <gtest/gtest.h>
 
+#include "support/config_error_message.hpp"
+
 #include <limits>
 #include <string>
 
@@ -15,16 +17,7 @@ namespace {
 const double kInf = std::numeric_limits<double>::infinity();
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-template <typename F>
-std::string configError(F&& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected a ConfigError";
-  return "";
-}
+using test::configError;
 
 TEST(TaskSetters, SetWeightRejectsNegativeAndNonFiniteWeights) {
   test::TaskFixture f(test::projectModel("kuka_lwr4"));

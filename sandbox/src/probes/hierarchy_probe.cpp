@@ -15,7 +15,7 @@ HierarchyProbe::HierarchyProbe(Controller& controller,
       time_col_(time_col),
       phase_col_(log.addColumn("phase")),
       is_force_task_(std::move(is_force_task)),
-      task_names_(taskNames(controller)) {
+      task_names_(controller.taskNames()) {
   for (const std::string& t : task_names_) err_cols_.push_back(log.addColumn("err_" + t));
   err_source_.assign(task_names_.size(), -1);
   if (director.isGhc())

@@ -14,11 +14,6 @@
 namespace hierarch {
 namespace {
 
-std::vector<std::string> taskNames(const std::vector<std::unique_ptr<Task>>& tasks) {
-  std::vector<std::string> out;
-  for (const auto& t : tasks) out.push_back(t->name());
-  return out;
-}
 
 bool allFinite(const VectorX& x) { return x.allFinite(); }
 
@@ -127,7 +122,7 @@ std::unique_ptr<Controller> Controller::fromConfig(const ConfigNode& config, con
 
 void Controller::readSolver(const ConfigNode& config, const ControllerOverrides& overrides) {
   bool levels_given = false;
-  priorities_ = readLevels(config, taskNames(tasks_), levels_given);
+  priorities_ = readLevels(config, taskNames(), levels_given);
 
   const ConfigNode qp = config.child("qp", "qp");
   const std::string configured_qp = qp.get<std::string>("type", "active-set");
@@ -216,7 +211,7 @@ void Controller::addTask(const ConfigNode& node, int level) {
 
 void Controller::removeTask(const std::string& name) {
   const int index = taskIndex(name);
-  if (index < 0) throw ConfigError("no task '" + name + "'" + closestNameSuffix(name, taskNames(tasks_)));
+  if (index < 0) throw ConfigError("no task '" + name + "'" + closestNameSuffix(name, taskNames()));
   tasks_.erase(tasks_.begin() + index);
   task_configs_.erase(task_configs_.begin() + index);
   weight_ramps_.erase(weight_ramps_.begin() + index);
@@ -239,7 +234,7 @@ void Controller::removeTask(const std::string& name) {
 
 void Controller::setTaskLevel(const std::string& name, int level) {
   const int index = taskIndex(name);
-  if (index < 0) throw ConfigError("no task '" + name + "'" + closestNameSuffix(name, taskNames(tasks_)));
+  if (index < 0) throw ConfigError("no task '" + name + "'" + closestNameSuffix(name, taskNames()));
   for (auto& l : priorities_.levels) l.erase(std::remove(l.begin(), l.end(), index), l.end());
   if (level >= priorities_.numLevels()) priorities_.levels.resize(level + 1);
   priorities_.levels[std::max(level, 0)].push_back(index);
@@ -251,8 +246,14 @@ void Controller::setTaskLevel(const std::string& name, int level) {
 
 Task& Controller::task(const std::string& name) {
   const int index = taskIndex(name);
-  if (index < 0) throw ConfigError("no task '" + name + "'" + closestNameSuffix(name, taskNames(tasks_)));
+  if (index < 0) throw ConfigError("no task '" + name + "'" + closestNameSuffix(name, taskNames()));
   return *tasks_[index];
+}
+
+std::vector<std::string> Controller::taskNames() const {
+  std::vector<std::string> out;
+  for (const auto& t : tasks_) out.push_back(t->name());
+  return out;
 }
 
 int Controller::taskIndex(const std::string& name) const {

@@ -12,12 +12,6 @@
 namespace hierarch {
 namespace {
 
-std::vector<std::string> namesOf(const std::vector<std::unique_ptr<Task>>& tasks) {
-  std::vector<std::string> out;
-  for (const auto& t : tasks) out.push_back(t->name());
-  return out;
-}
-
 /// Whether the two hierarchies put the same tasks together in a level.
 bool sameGrouping(const Priorities& a, const Priorities& b, int nt) {
   for (int i = 0; i < nt; ++i)
@@ -39,7 +33,7 @@ void checkTimes(double t, double duration, const std::string& what) {
 int Controller::requireTask(const std::string& name) const {
   const int index = taskIndex(name);
   if (index < 0) {
-    const std::vector<std::string> names = namesOf(tasks_);
+    const std::vector<std::string> names = taskNames();
     std::string list;
     for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
     throw ConfigError("no task '" + name + "'" + closestNameSuffix(name, names) + "; known tasks: " + list);
@@ -56,11 +50,11 @@ void Controller::setTaskWeight(const std::string& name, double weight) {
   if (!deleted_[i]) active_weight_[i] = weight;
 }
 
-Levels Controller::levels() const { return levelNames(priorities_, namesOf(tasks_)); }
+Levels Controller::levels() const { return levelNames(priorities_, taskNames()); }
 
 void Controller::setHierarchy(const Levels& levels, double t, double duration) {
   checkTimes(t, duration, "setHierarchy");
-  const std::vector<std::string> names = namesOf(tasks_);
+  const std::vector<std::string> names = taskNames();
   Priorities next;
   std::vector<char> placed(names.size(), 0);
   for (const auto& level : levels) {

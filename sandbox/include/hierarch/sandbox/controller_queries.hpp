@@ -1,6 +1,6 @@
 #pragma once
 // What the sandbox asks the controller about its configuration (never the
-// YAML file again): task names, a task's key (its `frame`), the frame of the
+// YAML file again): a task's key (its `frame`), the frame of the
 // first Cartesian task, a constraint's YAML by type, and the per-joint bounds
 // a limits constraint sets over the URDF's.
 #include <string>
@@ -12,8 +12,6 @@
 
 namespace hierarch::sandbox {
 
-/// Every task's name, in the controller's order.
-std::vector<std::string> taskNames(const Controller& controller);
 /// The scalar `key` of the task named `task` in its configuration ("" when absent).
 std::string taskKey(const Controller& controller, const std::string& task, const std::string& key);
 /// The `frame` of the first task of type cartesian ("" when none).

@@ -52,6 +52,7 @@ class Controller {
   Task& task(const std::string& name);
   Task& task(int index) { return *tasks_[index]; }
   int taskIndex(const std::string& name) const;  ///< -1 when absent
+  std::vector<std::string> taskNames() const;    ///< in the controller's order
   const Priorities& priorities() const { return priorities_; }
   /// Task creation from a YAML node as in the config's `tasks` list, into
   /// level `level` (a new lowest level when level < 0 or past the last).
