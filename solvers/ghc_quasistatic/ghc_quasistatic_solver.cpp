@@ -64,7 +64,7 @@ class GhcQuasiStaticSolver final : public HierarchySolver {
       if (k < act_ || k >= act_ + na_) unactuated_.push_back(k);
     contact_jacobian_ = Matrix6X::Zero(6, nv_);
     Jc_ = Eigen::MatrixXd::Zero(std::max(nw_, 1), nv_);
-    llt_ = Eigen::LLT<Eigen::MatrixXd>(nv_);
+    llt_.compute(Eigen::MatrixXd::Identity(nv_, nv_));  // sized (and its state defined: the size constructor leaves it unset)
     force_ = Eigen::VectorXd::Zero(nv_);
   }
 

@@ -365,7 +365,7 @@ class TsidSolver final : public HierarchySolver {
     rhs_ = VectorX::Zero(ng);
     lambda_ = VectorX::Zero(ng);
     gram_ = MatrixX::Zero(ng, ng);
-    gram_ldlt_ = Eigen::LDLT<MatrixX>(ng);
+    gram_ldlt_.compute(MatrixX::Identity(ng, ng));  // sized, its state defined (not the size constructor: UB on copy)
     residual_ = VectorX::Zero(ng);
     order_f_.assign(std::max(6, nf_), 0);
     scratch_f_ = VectorX::Zero(nf_ + 7);
