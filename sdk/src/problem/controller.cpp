@@ -128,14 +128,15 @@ void Controller::readSolver(const ConfigNode& config, const ControllerOverrides&
   const std::string configured_qp = qp.get<std::string>("type", "active-set");
   const std::string qp_type = !overrides.qp.empty() ? overrides.qp : configured_qp;
   PluginRegistry& registry = *registry_;
-  auto unknown_override = [](const char* what, const std::string& type, const std::vector<std::string>& known) {
+  auto unknown_override = [](const char* option, const char* kind, const std::string& type,
+                             const std::vector<std::string>& known) {
     std::string list;
     for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-    return ConfigError(std::string(what) + ": unknown " + (what[2] == 's' ? "solver" : "QP backend") + " type '" +
-                       type + "'" + closestNameSuffix(type, known) + "; known types: " + list);
+    return ConfigError(std::string(option) + ": unknown " + kind + " type '" + type + "'" + closestNameSuffix(type, known) +
+                       "; known types: " + list);
   };
   if (!overrides.qp.empty() && !contains(registry.qpBackendTypes(), overrides.qp))
-    throw unknown_override("--qp", overrides.qp, registry.qpBackendTypes());
+    throw unknown_override("--qp", "QP backend", overrides.qp, registry.qpBackendTypes());
   try {
     registry.createQpBackend(qp_type, qp);  // fail early on an unknown type or bad option
   } catch (const RegistryError& e) {
@@ -149,7 +150,7 @@ void Controller::readSolver(const ConfigNode& config, const ControllerOverrides&
   const std::vector<std::string> blocks = checkSolverNode(solver, solver_types);
   const std::string configured_solver = solver.get<std::string>("type");
   if (!overrides.solver.empty() && !contains(solver_types, overrides.solver))
-    throw unknown_override("--solver", overrides.solver, solver_types);
+    throw unknown_override("--solver", "solver", overrides.solver, solver_types);
   const std::string solver_type = !overrides.solver.empty() ? overrides.solver : configured_solver;
   PluginRegistry* reg = &registry;
   auto make_qp = [reg, qp_type, qp]() { return reg->createQpBackend(qp_type, qp); };
@@ -210,8 +211,7 @@ void Controller::addTask(const ConfigNode& node, int level) {
 }
 
 void Controller::removeTask(const std::string& name) {
-  const int index = taskIndex(name);
-  if (index < 0) throw ConfigError("no task '" + name + "'" + closestNameSuffix(name, taskNames()));
+  const int index = requireTask(name);
   tasks_.erase(tasks_.begin() + index);
   task_configs_.erase(task_configs_.begin() + index);
   weight_ramps_.erase(weight_ramps_.begin() + index);
@@ -233,8 +233,7 @@ void Controller::removeTask(const std::string& name) {
 }
 
 void Controller::setTaskLevel(const std::string& name, int level) {
-  const int index = taskIndex(name);
-  if (index < 0) throw ConfigError("no task '" + name + "'" + closestNameSuffix(name, taskNames()));
+  const int index = requireTask(name);
   for (auto& l : priorities_.levels) l.erase(std::remove(l.begin(), l.end(), index), l.end());
   if (level >= priorities_.numLevels()) priorities_.levels.resize(level + 1);
   priorities_.levels[std::max(level, 0)].push_back(index);
@@ -245,8 +244,7 @@ void Controller::setTaskLevel(const std::string& name, int level) {
 }
 
 Task& Controller::task(const std::string& name) {
-  const int index = taskIndex(name);
-  if (index < 0) throw ConfigError("no task '" + name + "'" + closestNameSuffix(name, taskNames()));
+  const int index = requireTask(name);
   return *tasks_[index];
 }
 
