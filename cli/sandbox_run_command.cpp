@@ -46,11 +46,12 @@ int runSandboxRun(const std::vector<std::string>& args) {
               m.scenario.c_str(), m.solver.c_str(), m.sim_time, m.wall_time, m.mean_step_time_us, m.max_step_time_us);
   for (const sandbox::EventRecord& e : r.events) std::printf("  t = %7.3f  %s\n", e.time, e.text.c_str());
   std::printf("min obstacle distance %.5f m, max |qdot| %.5f rad/s, max torque violation %.3g, "
-              "integrated jerk %.4g\n",
-              m.min_obstacle_distance, m.max_abs_joint_velocity, m.max_torque_violation, m.integrated_jerk_total);
+              "max position violation %.3g, integrated jerk %.4g\n",
+              m.min_obstacle_distance, m.max_abs_joint_velocity, m.max_torque_violation, m.max_position_violation,
+              m.integrated_jerk_total);
   if (r.failed_steps > 0)
-    std::printf("%d control steps were not solved (fallback command used); first at %s\n", r.failed_steps,
-                r.first_failure.c_str());
+    std::printf("%d control steps were not solved as posed (%d relaxed, %d with the fallback command); first at %s\n",
+                r.failed_steps, m.relaxed_steps, m.fallback_steps, r.first_failure.c_str());
   for (const sandbox::PhaseMetrics& p : m.phases) {
     std::printf("phase '%s' %s [%.2f, %.2f] s, steady-state errors:", p.phase.name.c_str(), p.phase.hierarchy.c_str(),
                 p.phase.t_start, p.phase.t_end);

@@ -17,7 +17,9 @@ const char* const kSolveUsage =
     "  config's initial_state) and prints tau, qdd, contact wrenches, each task's residual and\n"
     "  level, the solver status, QP iterations and the solve time.\n"
     "  Solvers: weighted, hqp, ghc, ghc-quasistatic, tsid. QP backends: active-set, ipopt, nlopt.\n"
-    "  Exit code 0 when the status is optimal, 1 otherwise, 2 on bad input.\n";
+    "  Exit code 0 when the status is optimal or limit-violated (solved, a limit the solver does\n"
+    "  not enforce exceeded), 1 otherwise (the message and, in --json, \"cause\" name the\n"
+    "  constraint row that makes the step infeasible), 2 on bad input.\n";
 
 namespace {
 
@@ -59,6 +61,20 @@ int runSolve(const std::vector<std::string>& args) {
     for (const std::string& text : controller->warnings()) w.value(text);
     w.endArray();
     if (!command.message.empty()) w.key("message").value(command.message);
+    if (command.cause.constraint >= 0) {
+      const Constraint& k = controller->constraint(command.cause.constraint);
+      char where[96];
+      k.describeInequality(command.cause.row, where, sizeof where);
+      w.key("cause").beginObject()
+          .key("constraint").value(k.name())
+          .key("type").value(k.type())
+          .key("row").value(command.cause.row)
+          .key("where").value(where)
+          .key("side").value(command.cause.lower ? "lower" : "upper")
+          .key("by").value(command.cause.by)
+          .key("level").value(command.cause.level)
+          .endObject();
+    }
     w.key("iterations").value(command.iterations).key("solve_time_us").value(command.solve_time_us);
     w.endObject();
     std::cout << w.str();
@@ -74,7 +90,7 @@ int runSolve(const std::vector<std::string>& args) {
       std::printf("%-24s %6d %14.6e %14.6e %14.6e\n", t.name.c_str(), t.level, t.residual, t.objective_residual,
                   t.error);
   }
-  return command.status == SolveStatus::Optimal ? 0 : 1;
+  return isSolved(command.status) ? 0 : 1;
 }
 
 }  // namespace hierarch::cli

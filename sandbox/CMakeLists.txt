@@ -12,6 +12,7 @@ add_library(hierarch_sandbox SHARED
   src/simulation_world.cpp
   src/scenario_parser.cpp
   src/robot_collider.cpp
+  src/push_sequence.cpp
   src/lemniscate_trajectory.cpp
   src/scenario_director.cpp
   src/simulation_log.cpp
@@ -30,6 +31,7 @@ add_library(hierarch_sandbox SHARED
   src/probes/arm_force_probe.cpp
   src/probes/end_effector_probe.cpp
   src/probes/solver_probe.cpp
+  src/probes/push_probe.cpp
   src/probes/balance_probe.cpp
   src/simulation_runner.cpp
 )

@@ -27,6 +27,9 @@ add_library(hierarch SHARED
   src/problem/variable_layout.cpp
   src/problem/task.cpp
   src/problem/constraint.cpp
+  src/problem/elastic_relaxation.cpp
+  src/problem/fallback_policy.cpp
+  src/problem/controller_recovery.cpp
   src/problem/controller.cpp
   src/problem/robot_state_reader.cpp
   src/problem/stack_config.cpp

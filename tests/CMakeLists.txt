@@ -94,6 +94,9 @@ add_dependencies(task_rows_test hierarch_plugin_tasks)
 # Constraints (the `constraints` plugin, loaded by the registry at run time).
 hierarch_sdk_test(constraint_rows_test constraints/constraint_rows_test.cpp)
 add_dependencies(constraint_rows_test hierarch_plugin_constraints)
+target_include_directories(constraint_rows_test PRIVATE ${PROJECT_SOURCE_DIR}/plugins/constraints)
+hierarch_sdk_test(viable_joint_bounds_test constraints/viable_joint_bounds_test.cpp)
+target_include_directories(viable_joint_bounds_test PRIVATE ${PROJECT_SOURCE_DIR}/plugins/constraints)
 hierarch_allocation_test(constraint_no_allocation_test constraints/constraint_no_allocation_test.cpp)
 add_dependencies(constraint_no_allocation_test hierarch_plugin_constraints)
 
@@ -128,6 +131,7 @@ set(HIERARCH_ALL_SOLVERS hierarch_plugin_solver_weighted hierarch_plugin_solver_
 hierarch_test(controller_test problem/controller_test.cpp)
 add_dependencies(controller_test hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_weighted)
 
+hierarch_sdk_test(controller_recovery_test problem/controller_recovery_test.cpp)
 hierarch_sdk_test(stack_config_test problem/stack_config_test.cpp)
 hierarch_sdk_test(controller_hierarchy_test problem/controller_hierarchy_test.cpp)
 hierarch_sdk_test(task_sequencer_test sequencing/task_sequencer_test.cpp)

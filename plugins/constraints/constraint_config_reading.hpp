@@ -100,4 +100,11 @@ inline VectorX readJointLimits(const Model& model, const ConfigNode& config, con
   return out;
 }
 
+/// The name of the joint whose velocity coordinate is `v` (one-DoF joints).
+inline std::string jointOfVelocity(const Model& model, int v) {
+  for (const Body& b : model.bodies)
+    if (b.nv == 1 && b.idx_v == v) return b.joint_name;
+  return "coordinate " + std::to_string(v);
+}
+
 }  // namespace hierarch::constraints

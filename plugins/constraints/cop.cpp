@@ -7,6 +7,7 @@
 // four rows, each "<= 0":
 //   -m_y - x_max f_z,  m_y + x_min f_z,  m_x - y_max f_z,  -m_x + y_min f_z.
 // (Together they imply f_z >= 0.)
+#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -47,6 +48,11 @@ class Cop final : public Constraint {
   }
 
   void update(const ControlContext&) override {}  // constant rows
+
+  void describeInequality(int row, char* text, std::size_t size) const override {
+    static const char* const edges[] = {"front (x max)", "back (x min)", "left (y max)", "right (y min)"};
+    std::snprintf(text, size, "contact '%s' CoP %s edge", contact_.c_str(), row >= 0 && row < 4 ? edges[row] : "?");
+  }
 
  private:
   ConfigNode config_;

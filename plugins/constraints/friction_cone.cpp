@@ -11,6 +11,7 @@
 // e.g. lwr_ee pressing on a surface).
 // (f_z above is then -f_z.)
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -60,6 +61,13 @@ class FrictionCone final : public Constraint {
   }
 
   void update(const ControlContext&) override {}  // constant rows
+
+  void describeInequality(int row, char* text, std::size_t size) const override {
+    if (row == facets_)
+      std::snprintf(text, size, "contact '%s' minimum normal force", contact_.c_str());
+    else
+      std::snprintf(text, size, "contact '%s' facet %d", contact_.c_str(), row);
+  }
 
  private:
   ConfigNode config_;

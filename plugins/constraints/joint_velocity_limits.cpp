@@ -3,7 +3,10 @@
 //   (-vmax - v) / dt <= qdd <= (vmax - v) / dt
 // vmax from the URDF, or from `limit` (a number for every joint, a list of one
 // per actuated joint, or a map joint -> limit). One row per joint with a
-// finite limit; the free flyer gets none.
+// finite limit; the free flyer gets none. A joint already faster than its
+// limit is asked to slow down by at most `braking_acceleration` per second.
+#include <algorithm>
+#include <cstdio>
 #include <memory>
 #include <vector>
 
@@ -19,8 +22,12 @@ class JointVelocityLimits final : public Constraint {
     const ConfigNode config = namedConfig(setup);
     const Model& model = setup.model;
     const VectorX limit = readJointLimits(model, config, "limit", model.velocity_limit);
+    braking_ = readJointLimits(model, config, "braking_acceleration", VectorX::Constant(model.nv, kDefaultBraking));
     for (int k = model.actuatedOffset(); k < model.nv; ++k)
-      if (std::isfinite(limit[k])) rows_.push_back(Row{k, limit[k]});
+      if (std::isfinite(limit[k])) {
+        rows_.push_back(Row{k, limit[k]});
+        joints_.push_back(jointOfVelocity(model, k));
+      }
   }
 
   const char* type() const override { return "joint-velocity-limits"; }
@@ -35,9 +42,17 @@ class JointVelocityLimits final : public Constraint {
     for (std::size_t i = 0; i < rows_.size(); ++i) {
       const Row& r = rows_[i];
       const double v = ctx.state.v[r.v];
-      lower_[static_cast<int>(i)] = (-r.limit - v) / dt;
-      upper_[static_cast<int>(i)] = (r.limit - v) / dt;
+      // Above the limit (pushed), ask for no more deceleration than the
+      // joint has: the rows stay feasible and the speed comes back.
+      const double braking = braking_[r.v];
+      lower_[static_cast<int>(i)] = std::min((-r.limit - v) / dt, braking);
+      upper_[static_cast<int>(i)] = std::max((r.limit - v) / dt, -braking);
     }
+  }
+
+  void describeInequality(int row, char* text, std::size_t size) const override {
+    if (row < 0 || row >= static_cast<int>(joints_.size())) return Constraint::describeInequality(row, text, size);
+    std::snprintf(text, size, "joint '%s'", joints_[static_cast<std::size_t>(row)].c_str());
   }
 
  private:
@@ -45,7 +60,10 @@ class JointVelocityLimits final : public Constraint {
     int v;
     double limit;
   };
+  static constexpr double kDefaultBraking = 10.0;  ///< rad/s^2 (m/s^2): docs/constraints.md
   std::vector<Row> rows_;
+  std::vector<std::string> joints_;
+  VectorX braking_;
 };
 
 }  // namespace

@@ -2,6 +2,7 @@
 // actuation capabilities; the b_jt bounds of §V.A). effort from the URDF, or
 // from `limit` (a number for every joint, a list of one per actuated joint, or
 // a map joint -> limit). One row per actuated joint with a finite limit.
+#include <cstdio>
 #include <memory>
 #include <vector>
 
@@ -19,7 +20,9 @@ class TorqueLimits final : public Constraint {
     const VectorX limit = readJointLimits(model, config, "limit", model.effort_limit);
     for (int k = 0; k < model.numActuated(); ++k) {
       const double e = limit[model.actuatedOffset() + k];
-      if (std::isfinite(e)) rows_.push_back(Row{k, e});
+      if (!std::isfinite(e)) continue;
+      rows_.push_back(Row{k, e});
+      joints_.push_back(jointOfVelocity(model, model.actuatedOffset() + k));
     }
   }
 
@@ -37,12 +40,21 @@ class TorqueLimits final : public Constraint {
 
   void update(const ControlContext&) override {}  // constant rows
 
+  /// Actuators cannot exceed their limits: an infeasible step relaxes other rows first.
+  bool relaxableFirst() const override { return false; }
+
+  void describeInequality(int row, char* text, std::size_t size) const override {
+    if (row < 0 || row >= static_cast<int>(joints_.size())) return Constraint::describeInequality(row, text, size);
+    std::snprintf(text, size, "joint '%s'", joints_[static_cast<std::size_t>(row)].c_str());
+  }
+
  private:
   struct Row {
     int tau;  ///< Index among the actuated joints.
     double limit;
   };
   std::vector<Row> rows_;
+  std::vector<std::string> joints_;
 };
 
 }  // namespace

@@ -3,6 +3,7 @@
 // `normal: +z | -z` (default +z): the local axis along which the environment
 // pushes on the robot (-z for a tool frame whose z points out of the robot,
 // e.g. lwr_ee pressing on a surface).
+#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -31,6 +32,10 @@ class Unilateral final : public Constraint {
   }
 
   void update(const ControlContext&) override {}  // constant rows
+
+  void describeInequality(int, char* text, std::size_t size) const override {
+    std::snprintf(text, size, "contact '%s' normal force", contact_.c_str());
+  }
 
  private:
   ConfigNode config_;

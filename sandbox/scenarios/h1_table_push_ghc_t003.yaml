@@ -13,6 +13,8 @@ name: h1_table_push_ghc_t003
 controller: h1_ghc_controller.yaml
 duration: 11
 gravity: true
+# No Bullet end stops (docs/sandbox.md): the wrist yaws go 0.21 rad below their URDF lower limit (max_position_violation 0.215 without end stops); with end stops the force regulation degrades (issue 14 notes).
+end_stops: false
 ee_frame: r_hand
 scene:
   - {name: floor, type: plane, normal: [0, 0, 1], offset: 0, friction: 1.0}

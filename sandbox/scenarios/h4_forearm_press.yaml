@@ -12,6 +12,8 @@ name: h4_forearm_press
 controller: h4_controller.yaml
 duration: 4
 gravity: true
+# No Bullet end stops (docs/sandbox.md): the right wrist yaw goes 1.25 rad above its URDF upper limit (max_position_violation 1.25 without end stops); with end stops the estimation error grows (issue 14 notes).
+end_stops: false
 ee_frame: r_forearm
 scene:
   # r_forearm at elbow pi/2: (0.0715, -0.12, 0.016); forearm cylinder radius 0.022.

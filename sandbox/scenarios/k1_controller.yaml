@@ -37,8 +37,16 @@ tasks:
 constraints:
   - name: dynamics
     type: equation-of-motion
-  # No joint-position-limits: its one-period bound needs decelerations that
-  # |tau| <= 2 N m cannot give (the problem turns infeasible near a limit).
+  # Viable joint limits (docs/constraints.md): without them joint 4 runs into
+  # its URDF limit (-2.094 rad) and Bullet's end stop (max |qdot| 1.15 rad/s).
+  # A braking acceleration |tau| <= 2 N m can give (5 rad/s^2; 20 is more than
+  # they give: 8 steps infeasible under ghc) and a 0.01 rad margin keep it off
+  # the stop (docs/results.md, K1). The one-period bound of the paper needs
+  # decelerations these torques cannot give.
+  - name: joint_limits
+    type: joint-position-limits
+    braking_acceleration: 5
+    margin: 0.01
   - name: joint_velocities
     type: joint-velocity-limits
     limit: 1.0

@@ -1,10 +1,12 @@
 #include "hierarch/sandbox/gnuplot_plots.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 namespace hierarch::sandbox {
 namespace {
@@ -44,6 +46,30 @@ std::string bounds(const VectorX& limit) {
   return s.str();
 }
 
+/// Red marks at the top of the panel where status_ok is 0 (failed steps).
+std::string failedSteps(const std::string& data, int status_col) {
+  if (status_col < 0) return "";
+  std::ostringstream s;
+  s << ", " << data << " using 1:(column(" << status_col + 1
+    << ") == 0 ? 0.97 : NaN) axes x1y2 with points pt 7 ps 0.4 lc rgb 'red' title 'failed step'";
+  return s.str();
+}
+
+/// Dashed lines at each distinct finite lower and upper limit.
+std::string limitLines(const VectorX& lower, const VectorX& upper) {
+  std::ostringstream s;
+  std::vector<double> seen;
+  for (const VectorX* side : {&lower, &upper})
+    for (int k = 0; k < side->size(); ++k) {
+      const double b = (*side)[k];
+      if (!std::isfinite(b) || std::any_of(seen.begin(), seen.end(), [b](double x) { return std::abs(x - b) < 1e-12; }))
+        continue;
+      seen.push_back(b);
+      s << ", " << b << " with lines dt 2 lc rgb 'black' " << (seen.size() == 1 ? "title 'limits'" : "notitle");
+    }
+  return s.str();
+}
+
 }  // namespace
 
 PlotResult drawPlots(const PlotRequest& r) {
@@ -67,14 +93,20 @@ PlotResult drawPlots(const PlotRequest& r) {
   // 1. Task errors and alphas.
   output("task_errors.png");
   gp << "set multiplot layout 2,1 title " << quoted(r.title) << "\n"
-     << "set ylabel 'task error norm'\nset xlabel ''\nplot " << series(data, log, r.task_errors) << "\n"
+     << "set ylabel 'task error norm'\nset xlabel ''\nset y2range [0:1]\nplot " << series(data, log, r.task_errors)
+     << failedSteps(data, r.status_ok) << "\n"
      << "set ylabel 'alpha'\nset xlabel 'time (s)'\nset yrange [-0.05:1.05]\n";
   if (!r.alphas.empty())
     gp << "plot " << series(data, log, r.alphas) << "\n";
   else
     gp << "set label 1 'no alphas (not a GHC solver)' at graph 0.5,0.5 center\nplot NaN notitle\nunset label 1\n";
   gp << "unset yrange\nunset multiplot\n";
-  // 2. Joint velocities, 3. torques.
+  // 2. Joint positions against their limits, velocities, torques.
+  if (!r.positions.empty()) {
+    output("joint_positions.png");
+    gp << "set title 'joint positions (dashed: URDF limits)'\nset xlabel 'time (s)'\nset ylabel 'rad'\nplot "
+       << series(data, log, r.positions) << limitLines(r.position_lower, r.position_upper) << "\n";
+  }
   output("joint_velocities.png");
   gp << "set title 'joint velocities'\nset xlabel 'time (s)'\nset ylabel 'rad/s'\nplot "
      << series(data, log, r.velocities) << bounds(r.velocity_limit) << "\n";

@@ -27,6 +27,10 @@ std::string metricsJson(const RunMetrics& m) {
   w.key("min_obstacle_distance").value(m.min_obstacle_distance);
   w.key("max_abs_joint_velocity").value(m.max_abs_joint_velocity);
   w.key("max_torque_violation").value(m.max_torque_violation);
+  w.key("max_position_violation").value(m.max_position_violation);
+  w.key("failed_steps").value(m.failed_steps);
+  w.key("relaxed_steps").value(m.relaxed_steps);
+  w.key("fallback_steps").value(m.fallback_steps);
   w.key("integrated_jerk_total").value(m.integrated_jerk_total);
   w.key("contact_force_rms_error").value(m.contact_force_rms_error);
   if (m.has_wrench_estimation) w.key("wrench_estimation_rms_error").value(m.wrench_estimation_rms_error);
@@ -40,6 +44,14 @@ std::string metricsJson(const RunMetrics& m) {
     w.key("force_rms_error").value(m.force_rms_error);
     w.key("force_peak_error_after_transition").value(m.force_peak_error_after_transition);
     w.key("force_steady_time").value(m.force_steady_time);
+  }
+  if (m.has_pushes) {
+    w.key("pushes_judged").value(m.pushes_judged);
+    w.key("pushes_survived").value(m.pushes_survived);
+    w.key("push_largest_survived_per_direction").beginArray();
+    for (const double x : m.push_largest_survived) w.value(x);
+    w.endArray();
+    w.key("push_smallest_not_survived").value(m.push_smallest_failed);
   }
   if (m.has_feet) {
     w.key("com_rms_error").value(m.com_rms_error);

@@ -152,6 +152,7 @@ Scenario parseScenario(const ConfigNode& root) try {  // yaml-cpp errors of dire
   if (s.duration > kMaxScenarioDuration)
     root.failAt("duration", "at most " + fmt(kMaxScenarioDuration) + " s, got " + fmt(s.duration));
   s.gravity = root.get<bool>("gravity", true);
+  s.end_stops = root.get<bool>("end_stops", true);
   s.controller = controllerConfig(root, s.gravity);
   for (const ConfigNode& o : root.sequence("scene", "scene object")) s.scene.push_back(parseObject(o));
   const TaskSequencer::Options options = scenarioSequencerOptions();
@@ -283,6 +284,7 @@ Scenario parseScenario(const ConfigNode& root) try {  // yaml-cpp errors of dire
   s.com_task = root.get<std::string>("com_task", "com");
   s.tracked_frame = root.get<std::string>("ee_frame", "");
   s.robot_colliders = parseRobotColliders(root);  // robot_collider.cpp
+  s.pushes = parsePushSequence(root.child("pushes", "pushes"), s.duration);  // push_sequence.cpp
   root.checkNoUnknownKeys();
   return s;
 } catch (const YAML::Exception& e) {

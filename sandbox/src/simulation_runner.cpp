@@ -18,6 +18,7 @@
 #include "hierarch/sandbox/probes/hierarchy_probe.hpp"
 #include "hierarch/sandbox/probes/joint_probe.hpp"
 #include "hierarch/sandbox/probes/obstacle_probe.hpp"
+#include "hierarch/sandbox/probes/push_probe.hpp"
 #include "hierarch/sandbox/probes/scene_contact_probe.hpp"
 #include "hierarch/sandbox/probes/scene_lookup.hpp"
 #include "hierarch/sandbox/probes/solver_probe.hpp"
@@ -33,6 +34,7 @@ std::unique_ptr<SimulationWorld> buildWorld(const Scenario& scenario, const Mode
   SimulationOptions options;
   options.period = dt;
   options.gravity = scenario.gravity;
+  options.joint_end_stops = scenario.end_stops;
   auto world = std::make_unique<SimulationWorld>(model, model.source, options);
   for (const SceneObjectSpec& spec : scenario.scene) {
     if (world->objectIndex(spec.name) >= 0)
@@ -83,6 +85,7 @@ Probes makeProbes(const Scenario& scenario, Controller& controller, SimulationWo
   p.add(std::move(force_tasks));
   p.add(EndEffectorProbe::create(scenario, controller, obstacle ? obstacle->frame() : std::string(), world, log));
   p.solver = p.add(std::make_unique<SolverProbe>(log));
+  p.add(PushProbe::create(scenario, controller, world, scene, log));
   if (!scenario.feet.empty()) p.add(std::make_unique<BalanceProbe>(scenario, controller, scene, log));
   return p;
 }
@@ -100,16 +103,20 @@ void writeEvents(const std::string& path, const std::vector<EventRecord>& events
 }
 
 /// DIR/log.csv, events.csv, metrics.json.
-void writeOutputs(const SimulationLog& log, const ScenarioDirector& director, RunResult& result) {
+void writeOutputs(const SimulationLog& log, const ScenarioDirector& director, const Probes& probes, RunResult& result) {
   std::filesystem::create_directories(result.out_dir);
   const std::filesystem::path dir(result.out_dir);
   result.log_csv = (dir / "log.csv").string();
   result.events_csv = (dir / "events.csv").string();
   result.metrics_json = (dir / "metrics.json").string();
   log.writeCsv(result.log_csv);
-  writeEvents(result.events_csv, director.events(), result.metrics.sim_time);
-  std::ofstream(result.metrics_json) << metricsJson(result.metrics);
   result.events = director.events();
+  for (const auto& probe : probes.all)
+    if (const std::vector<EventRecord>* more = probe->events()) result.events.insert(result.events.end(), more->begin(), more->end());
+  std::stable_sort(result.events.begin(), result.events.end(),
+                   [](const EventRecord& a, const EventRecord& b) { return a.time < b.time; });
+  writeEvents(result.events_csv, result.events, result.metrics.sim_time);
+  std::ofstream(result.metrics_json) << metricsJson(result.metrics);
 }
 
 void drawProbePlots(const Scenario& scenario, const SimulationLog& log, const Probes& probes, RunResult& result) {
@@ -201,7 +208,7 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
   result.first_failure = probes.solver->firstFailure();
   result.out_dir =
       options.out_dir.empty() ? (std::filesystem::path("sandbox-out") / scenario.name).string() : options.out_dir;
-  writeOutputs(log, director, result);
+  writeOutputs(log, director, probes, result);
   if (options.plots) drawProbePlots(scenario, log, probes, result);
   return result;
 }

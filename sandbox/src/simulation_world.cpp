@@ -6,7 +6,9 @@
 #include <BulletCollision/CollisionShapes/btCylinderShape.h>
 #include <BulletCollision/CollisionShapes/btSphereShape.h>
 #include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 
+#include <cmath>
 #include <stdexcept>
 
 #include "hierarch/model/model_error.hpp"
@@ -69,6 +71,7 @@ SimulationWorld::SimulationWorld(const Model& model, const std::string& urdf_pat
   }
   world_->addMultiBody(&mb);
   colliders_ = attachLinkColliders(robot_, urdf_path, *world_, options.robot_friction);
+  if (options.joint_end_stops) addJointEndStops();
   syncKinematics();
 }
 
@@ -108,7 +111,43 @@ int SimulationWorld::robotContactLink(const std::string& frame) const {
   return link;
 }
 
+void SimulationWorld::setExternalForce(int robot_link, const Vector3& force, const Vector3& point) {
+  if (robot_link < -1 || robot_link >= robot_.multibody->getNumLinks() || !force.allFinite() || !point.allFinite())
+    throw std::invalid_argument("SimulationWorld::setExternalForce: bad link or non-finite force");
+  external_link_ = robot_link;
+  external_force_ = force;
+  external_point_ = point;
+}
+
+void SimulationWorld::applyExternalForce() {
+  if (external_link_ == kNoLink) return;
+  btMultiBody& mb = *robot_.multibody;
+  const btVector3 f = toBullet(external_force_);
+  // Bullet applies link forces at the link's centre of mass: add the moment of the offset.
+  if (external_link_ == -1) {
+    mb.addBaseForce(f);
+    mb.addBaseTorque((toBullet(external_point_) - mb.getBasePos()).cross(f));
+  } else {
+    const btVector3 com = mb.getLink(external_link_).m_cachedWorldTransform.getOrigin();
+    mb.addLinkForce(external_link_, f);
+    mb.addLinkTorque(external_link_, (toBullet(external_point_) - com).cross(f));
+  }
+}
+
+void SimulationWorld::addJointEndStops() {
+  for (int i = 0; i < static_cast<int>(model_.bodies.size()); ++i) {
+    const Body& b = model_.bodies[static_cast<std::size_t>(i)];
+    if (b.nq != 1 || b.nv != 1) continue;
+    const double lo = model_.lower_position[b.idx_q], hi = model_.upper_position[b.idx_q];
+    const auto link = robot_.joint_links.find(b.joint_name);
+    if (!std::isfinite(lo) || !std::isfinite(hi) || link == robot_.joint_links.end()) continue;
+    end_stops_.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(robot_.multibody.get(), link->second, lo, hi));
+    world_->addMultiBodyConstraint(end_stops_.back().get());
+  }
+}
+
 SimulationWorld::~SimulationWorld() {
+  for (auto& c : end_stops_) world_->removeMultiBodyConstraint(c.get());
   for (Object& o : objects_)
     if (o.body) world_->removeCollisionObject(o.body.get());
   objects_.clear();  // spring tables remove themselves
@@ -180,6 +219,7 @@ void SimulationWorld::step() {
   if (!ft_sensors_.empty()) linkVelocities(omega_before_, vel_before_);
   mb.clearForcesAndTorques();
   mapping_.addActuatedTorques(mb, tau_);
+  applyExternalForce();
   for (Object& o : objects_)
     if (o.table) o.table->applySpringForce();
   // One internal step of exactly `period` (no interpolation, no substeps);

@@ -193,12 +193,15 @@ class HqpSolver final : public HierarchySolver {
       p.H.diagonal().tail(n - r).setConstant(scale_h);  // padding variables: stay at 0
       p.g.setZero();
       p.g.head(rank).noalias() = 2.0 * L.transpose() * res_.head(m);
+      out.failed_level = static_cast<int>(l);
       if (!solveLevel(level, r, rank, scale_h, out, worst)) return;
       // Lower levels move only in this level's null space: its residual stays.
       c0 += rank;
     }
     // Last level: the least-norm x among everything the tasks left free.
+    out.failed_level = static_cast<int>(levels_.size());  // the least-norm level below the tasks
     if (c0 < nx_ && !solveLeastNormLevel(c0, out, worst)) return;
+    out.failed_level = -1;
     out.x = x_;
     out.status = worst;
     out.message = worst == SolveStatus::Optimal ? "" : toString(worst);

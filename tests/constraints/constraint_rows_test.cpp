@@ -20,6 +20,7 @@
 #include "hierarch/registry/plugin_registry.hpp"
 #include "hierarch/spatial/lie_group.hpp"
 #include "support/test_models.hpp"
+#include "viable_joint_bounds.hpp"
 
 namespace hierarch {
 namespace {
@@ -292,7 +293,8 @@ const Body& bodyOfVelocity(const Model& model, int v) {
 void checkPositionLimits(const std::string& model_name, double margin, int expected_rows) {
   const double dt = 0.01;
   Scene s(model_name, {}, 21, dt);
-  auto c = makeConstraint(s.model, "name: jl\ntype: joint-position-limits\nmargin: " + std::to_string(margin) + "\n", dt);
+  auto c = makeConstraint(
+      s.model, "name: jl\ntype: joint-position-limits\nformulation: one-period\nmargin: " + std::to_string(margin) + "\n", dt);
   c->setup(s.layout);
   ASSERT_EQ(c->numInequalities(), expected_rows) << model_name;
   ASSERT_EQ(c->numEqualities(), 0);
@@ -326,6 +328,45 @@ TEST(JointPositionLimits, AtTheBoundOnePeriodLandsOnTheLimit) {
   checkPositionLimits("kuka_lwr4", 0.05, 7);
   const Model humanoid = loadModel("humanoid32");
   checkPositionLimits("humanoid32", 0.02, humanoid.nv - 6);  // every joint limited, no row on the free flyer
+}
+
+TEST(JointPositionLimits, ViableByDefaultWithTheUrdfVelocityLimitAndTheBraking) {
+  // The default formulation's rows are viableBounds() of each joint with its
+  // URDF limits and velocity limit, and the configured braking acceleration.
+  Scene s("kuka_lwr4", {}, 5);
+  auto c = makeConstraint(s.model, "name: jl\ntype: joint-position-limits\nmargin: 0.05\nbraking_acceleration: 4\n");
+  c->setup(s.layout);
+  ASSERT_EQ(c->numInequalities(), 7);
+  for (int trial = 0; trial < 5; ++trial) {
+    s.state.q = randomConfiguration(s.model, s.rng);
+    s.state.v = s.random(s.model.nv, 2.0);
+    c->update(s.context());
+    for (int i = 0; i < 7; ++i) {
+      const int k = boundCoordinate(*c, i);
+      const Body& joint = bodyOfVelocity(s.model, k);
+      const constraints::JointBoundLimits limits{s.model.lower_position[joint.idx_q] + 0.05,
+                                                 s.model.upper_position[joint.idx_q] - 0.05,
+                                                 s.model.velocity_limit[k], 4.0};
+      const constraints::AccelerationBounds b = constraints::viableBounds(s.state.q[joint.idx_q], s.state.v[k], 0.001, limits);
+      EXPECT_DOUBLE_EQ(c->lowerBound()[i], b.lower) << joint.joint_name;
+      EXPECT_DOUBLE_EQ(c->upperBound()[i], b.upper) << joint.joint_name;
+      EXPECT_GE(c->upperBound()[i], -4.0) << joint.joint_name;
+    }
+  }
+  char text[64];
+  c->describeInequality(3, text, sizeof text);
+  EXPECT_STREQ(text, "joint 'lwr_joint_4'");
+}
+
+TEST(JointPositionLimits, UnknownFormulationIsRejectedWithTheKnownOnes) {
+  const Model model = loadModel("kuka_lwr4");
+  try {
+    makeConstraint(model, "name: jl\ntype: joint-position-limits\nformulation: viabel\n");
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("did you mean 'viable'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("test.yaml:3"), std::string::npos) << e.what();
+  }
 }
 
 TEST(JointPositionLimits, ContinuousJointsGetNoRow) {
@@ -362,8 +403,14 @@ void checkVelocityRows(Scene& s, Constraint& c, const VectorX& vmax) {
       const int k = boundCoordinate(c, i);
       ASSERT_GE(k, s.model.actuatedOffset());
       ASSERT_LT(k, s.model.nv);
-      EXPECT_NEAR(s.state.v[k] + c.upperBound()[i] * s.dt, vmax[k], 1e-12);
-      EXPECT_NEAR(s.state.v[k] + c.lowerBound()[i] * s.dt, -vmax[k], 1e-12);
+      const double v = s.state.v[k], braking = 10.0;  // the default braking_acceleration
+      if (std::abs(v) <= vmax[k]) {
+        EXPECT_NEAR(v + c.upperBound()[i] * s.dt, vmax[k], 1e-12);
+        EXPECT_NEAR(v + c.lowerBound()[i] * s.dt, -vmax[k], 1e-12);
+      } else {  // faster than the limit: slow down by at most the braking acceleration
+        EXPECT_DOUBLE_EQ(c.upperBound()[i], std::max((vmax[k] - v) / s.dt, -braking));
+        EXPECT_DOUBLE_EQ(c.lowerBound()[i], std::min((-vmax[k] - v) / s.dt, braking));
+      }
     }
   }
 }

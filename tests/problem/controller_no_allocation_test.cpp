@@ -37,6 +37,31 @@ TEST(ControllerNoAllocation, HumanoidStandingOnTwoFeet) {
   EXPECT_EQ(allocationsOfTenUpdates(*controller, controller->initialState()), 0);
 }
 
+// An infeasible step, named and relaxed (the default fallback) or answered
+// with damped gravity compensation, in every QP-based solver.
+TEST(ControllerNoAllocation, InfeasibleStepsAreNamedAndRecoveredWithoutAllocating) {
+  const std::string base = "robot: {urdf: " + std::string(HIERARCH_CONFIGS_DIR) +
+                           "/../models/kuka_lwr4.urdf, base: fixed}\n"
+                           "initial_state: {joints: {lwr_joint_2: 0.6, lwr_joint_4: -1.2}}\n"
+                           "tasks:\n  - {name: ee, type: cartesian, frame: lwr_ee, target: [0.4, 0.1, 0.6]}\n"
+                           "  - {name: posture, type: posture, weight: 1.0e-5}\n"
+                           "constraints:\n  - {name: dynamics, type: equation-of-motion}\n"
+                           "  - {name: velocities, type: joint-velocity-limits, limit: 1.0e-4, braking_acceleration: 1.0e6}\n"
+                           "  - {name: torques, type: torque-limits, limit: 1.0e-3}\n";
+  for (const char* fallback : {"relax", "damped-gravity"})
+    for (const char* solver : {"weighted", "hqp", "ghc"}) {
+      SCOPED_TRACE(std::string(solver) + " " + fallback);
+      auto controller = Controller::fromConfig(ConfigNode::loadString(
+          base + "solver: {type: " + solver + "}\nfallback: {type: " + fallback + ", damping: 1.0}\n", "test.yaml"));
+      RobotState state = controller->initialState();
+      state.v.setConstant(0.01);
+      const Command& cmd = controller->update(state, 0.0);
+      ASSERT_TRUE(cmd.status == SolveStatus::Relaxed || cmd.status == SolveStatus::Infeasible) << toString(cmd.status);
+      EXPECT_GE(cmd.cause.constraint, 0) << cmd.message;
+      EXPECT_EQ(allocationsOfTenUpdates(*controller, state), 0);
+    }
+}
+
 // The run-time hierarchy runs inside update(): alpha ramps (ghc), weight and
 // target ramps (weighted, hqp), a limit the solver ignores (tsid), all
 // allocation-free once scheduled.

@@ -143,13 +143,15 @@ TEST(Controller, InfeasibleConstraintsGiveGravityCompensationAndStatus) {
                                      "  - {name: dynamics, type: equation-of-motion}\n"
                                      "  - {name: velocities, type: joint-velocity-limits, limit: 1.0e-4}\n"
                                      "  - {name: torques, type: torque-limits, limit: 1.0e-3}\n",
-                                     "weighted", "fallback_damping: 2.0\n"));
+                                     "weighted", "fallback: {type: damped-gravity, damping: 2.0}\n"));
   RobotState state = controller->initialState();
   state.v.setConstant(0.01);
   const Command& cmd = controller->update(state, 0.0);
   EXPECT_EQ(cmd.status, SolveStatus::Infeasible) << toString(cmd.status);
   Data data(controller->model());
-  const VectorX expected = generalizedGravity(controller->model(), data, state.q) - 2.0 * state.v;
+  // Damped gravity compensation, within the torque-limits rows.
+  const VectorX expected =
+      (generalizedGravity(controller->model(), data, state.q) - 2.0 * state.v).cwiseMax(-1e-3).cwiseMin(1e-3);
   EXPECT_LT((cmd.tau - expected).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_EQ(cmd.qdd.cwiseAbs().maxCoeff(), 0.0);
 }

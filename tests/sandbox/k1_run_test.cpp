@@ -42,7 +42,8 @@ TEST(K1Run, LimitsHoldAndMetricsHaveTheDocumentedKeys) {
   }
   const std::vector<std::string> expected = {"scenario", "solver", "sim_time", "wall_time", "mean_step_time_us",
                                              "max_step_time_us", "min_obstacle_distance", "max_abs_joint_velocity",
-                                             "max_torque_violation", "integrated_jerk_total",
+                                             "max_torque_violation", "max_position_violation", "failed_steps",
+                                             "relaxed_steps", "fallback_steps", "integrated_jerk_total",
                                              "contact_force_rms_error", "phases"};
   EXPECT_EQ(keys, expected) << text.str();
   for (const char* k : {"\"name\"", "\"hierarchy\"", "\"t_start\"", "\"t_end\"", "\"steady_state_error\""})

@@ -25,6 +25,15 @@ JointProbe::JointProbe(const Controller& controller, double dt, SimulationLog& l
   for (int k = 0; k < model.numActuated(); ++k) actuated_v_cols_.push_back(v_cols_[model.actuatedOffset() + k]);
   torque_limit_ = jointBounds(model, model.effort_limit, constraintOfType(controller, "torque-limits"));
   velocity_limit_ = jointBounds(model, model.velocity_limit, constraintOfType(controller, "joint-velocity-limits"));
+  std::vector<double> lower, upper;
+  for (const Body& b : model.bodies) {
+    if (b.nq != 1 || b.nv != 1) continue;
+    limited_q_cols_.push_back(q_cols_[static_cast<std::size_t>(b.idx_q)]);
+    lower.push_back(model.lower_position[b.idx_q]);
+    upper.push_back(model.upper_position[b.idx_q]);
+  }
+  position_lower_ = Eigen::Map<const VectorX>(lower.data(), static_cast<int>(lower.size()));
+  position_upper_ = Eigen::Map<const VectorX>(upper.data(), static_cast<int>(upper.size()));
 }
 
 void JointProbe::recordInstant(const ProbeInstant& now, double* row) {
@@ -38,7 +47,14 @@ void JointProbe::finish(SimulationLog& log, RunMetrics& m) {
   const int rows = log.numRows();
   m.max_abs_joint_velocity = 0.0;
   m.max_torque_violation = 0.0;
+  m.max_position_violation = 0.0;
   for (int r = 0; r < rows; ++r) {
+    for (std::size_t k = 0; k < limited_q_cols_.size(); ++k) {
+      const double q = log.at(r, limited_q_cols_[k]);
+      const int j = static_cast<int>(k);
+      m.max_position_violation =
+          std::max({m.max_position_violation, position_lower_[j] - q, q - position_upper_[j]});  // inf limits: -inf
+    }
     for (const int col : actuated_v_cols_)
       m.max_abs_joint_velocity = std::max(m.max_abs_joint_velocity, std::abs(log.at(r, col)));
     for (std::size_t k = 0; k < tau_cols_.size(); ++k) {
@@ -67,6 +83,9 @@ void JointProbe::addPlots(PlotRequest& plot) const {
   plot.velocity_limit = velocity_limit_;
   plot.torque_limit = torque_limit_;
   plot.jerk_integral = jerk_integral_col_;
+  plot.positions = limited_q_cols_;
+  plot.position_lower = position_lower_;
+  plot.position_upper = position_upper_;
 }
 
 }  // namespace hierarch::sandbox

@@ -1,5 +1,6 @@
 #include "hierarch/problem/constraint.hpp"
 
+#include <cstdio>
 #include <limits>
 
 namespace hierarch {
@@ -11,6 +12,10 @@ void Constraint::resize(int num_equalities, int num_inequalities, int num_variab
   A_in_ = MatrixX::Zero(num_inequalities, num_variables);
   lower_ = VectorX::Constant(num_inequalities, -inf);
   upper_ = VectorX::Constant(num_inequalities, inf);
+}
+
+void Constraint::describeInequality(int row, char* text, std::size_t size) const {
+  std::snprintf(text, size, "row %d", row);
 }
 
 }  // namespace hierarch

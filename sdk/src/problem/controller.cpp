@@ -81,7 +81,7 @@ std::unique_ptr<Controller> Controller::fromConfig(const ConfigNode& config, con
     c->initial_state_ = readRobotState(c->model_, initial);
     if (initial.valid()) initial.checkNoUnknownKeys();
   }
-  c->fallback_damping_ = config.get<double>("fallback_damping", 0.0);
+  c->fallback_ = FallbackPolicy::read(config);
 
   // --- Constraints first: they declare the contact-wrench variables --------
   std::vector<ContactDeclaration> contacts;
@@ -323,24 +323,15 @@ void Controller::configureSolver() {
     const int n = tasks_[i]->targetSize();
     if (r.value.size() != n) r.from = r.to = r.value = VectorX::Zero(n), r.active = false;
   }
-  command_.message.reserve(256);
-}
-
-void Controller::writeFallback(const RobotState& state, bool state_valid) {
-  command_.qdd.setZero();
-  command_.wrenches.setZero();
-  command_.tau.setZero();
-  if (!state_valid) return;
-  const VectorX& g = generalizedGravity(model_, data_, state.q);
-  const int off = layout_.actuatedOffset();
-  command_.tau = g.segment(off, layout_.numActuated()) - fallback_damping_ * state.v.segment(off, layout_.numActuated());
-  if (!command_.tau.allFinite()) command_.tau.setZero();
+  command_.message.reserve(kMessageCapacity);
+  relaxation_.configure(constraint_views_, layout_.size());
 }
 
 const Command& Controller::update(const RobotState& state, double time) {
   const auto start = std::chrono::steady_clock::now();
   command_.iterations = 0;
   command_.message.clear();
+  command_.cause = FailureCause{};
   try {
     solveStep(state, time);
   } catch (const std::exception& e) {
@@ -379,23 +370,28 @@ void Controller::solveStep(const RobotState& state, double time) {
   output_.iterations = 0;
   output_.message = "";
   output_.task_objectives.setConstant(std::numeric_limits<double>::quiet_NaN());
+  output_.failed_level = -1;
   solver_->solve(ctx, task_views_, constraint_views_, output_);
   command_.iterations = output_.iterations;
   command_.status = output_.status;
+  command_.cause = FailureCause{};
   if (output_.status == SolveStatus::Optimal && !output_.x.allFinite()) {
     command_.status = SolveStatus::NumericalError;
     output_.message = "the solver returned a non-finite solution";
   }
-  if (command_.status == SolveStatus::Optimal) {
+  if (command_.status == SolveStatus::Infeasible)
+    recoverInfeasibleStep(ctx);
+  else if (command_.status != SolveStatus::Optimal)
+    command_.message = output_.message;
+  if (isSolverOutput(command_.status)) {
     command_.qdd = output_.x.segment(layout_.qddOffset(), layout_.nv());
     command_.tau = output_.x.segment(layout_.tauOffset(), layout_.numActuated());
     command_.wrenches = output_.x.segment(layout_.wrenchOffset(), layout_.numWrenches());
-    checkUnenforcedRows();
+    if (command_.status == SolveStatus::Optimal) checkUnenforcedRows();
   } else {
-    command_.message = output_.message;
     writeFallback(state, true);
   }
-  const bool ok = isSolved(command_.status);
+  const bool ok = isSolverOutput(command_.status);
   for (int i = 0; i < numTasks(); ++i) {
     const Task& t = *task_views_[i];
     auto r = residual_buffer_.head(t.dimension());

@@ -24,6 +24,9 @@ struct PlotRequest {
   int estimated_force = -1, bullet_force = -1;  ///< first of 3 columns (world x, y, z), -1: none
   double force_reference = 0.0;
   int jerk_integral = -1;
+  int status_ok = -1;  ///< 0 where the step was not solved as posed: marked on the task errors
+  std::vector<int> positions;                 ///< joint positions
+  VectorX position_lower, position_upper;     ///< their URDF limits (inf: none)
   // Force tasks: measured force and reference per task, the alphas of their
   // pairs that change (wrench tasks have none: then the alpha_ii that change,
   // the tasks inserted and deleted around the contacts), and the panel's title.

@@ -24,6 +24,20 @@ struct RunMetrics {
   double min_obstacle_distance = std::numeric_limits<double>::quiet_NaN();  ///< NaN (null) without an obstacle
   double max_abs_joint_velocity = 0.0;
   double max_torque_violation = 0.0;
+  /// Largest excursion of a joint beyond its URDF position limits (rad or m;
+  /// 0 inside them). The sandbox's end stops hold the joints near them.
+  double max_position_violation = 0.0;
+  /// Control steps not solved as posed; of them, those solved relaxed
+  /// (status `relaxed`) and those that got the fallback command.
+  int failed_steps = 0, relaxed_steps = 0, fallback_steps = 0;
+  // Pushes (`pushes:`): how many were judged and survived, the largest
+  // impulse survived per direction (8 sectors of 45 degrees from +x,
+  // counter-clockwise; 0 when none survived there), the smallest not survived
+  // (NaN: none).
+  bool has_pushes = false;
+  int pushes_judged = 0, pushes_survived = 0;
+  std::vector<double> push_largest_survived;
+  double push_smallest_failed = std::numeric_limits<double>::quiet_NaN();
   double integrated_jerk_total = 0.0;
   double contact_force_rms_error = std::numeric_limits<double>::quiet_NaN();  ///< NaN (null) without a force reference
   /// With `wrench_estimation`: rms |estimated - Bullet| contact force (N) over

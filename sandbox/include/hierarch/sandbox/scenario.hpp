@@ -11,6 +11,7 @@
 
 #include "hierarch/config/config_node.hpp"
 #include "hierarch/sequencing/task_sequencer.hpp"
+#include "hierarch/sandbox/push_sequence.hpp"
 #include "hierarch/sandbox/robot_collider.hpp"
 #include "hierarch/sandbox/scene_object.hpp"
 
@@ -91,6 +92,7 @@ struct Scenario {
   ConfigNode controller;      ///< The controller configuration (robot.gravity set to 0 when gravity is off)
   double duration = 1.0;
   bool gravity = true;
+  bool end_stops = true;      ///< `end_stops:` Bullet joint limits at the URDF's (SimulationOptions::joint_end_stops)
   std::vector<SceneObjectSpec> scene;
   std::vector<ScenarioEvent> timeline;  ///< Sorted by `at` (stable).
   /// The state machine (the SDK's TaskSequencer, docs/sequencing.md): its
@@ -123,6 +125,7 @@ struct Scenario {
   std::string tracked_frame;            ///< `ee_frame:` for the path plot ("" = first cartesian task's frame)
   /// `robot_colliders:` primitives attached to the robot's links (robot_collider.hpp).
   std::vector<RobotColliderSpec> robot_colliders;
+  PushSequence pushes;  ///< `pushes:` external pushes on a link and their judgement (push_sequence.hpp)
   ConfigNode root;
 };
 

@@ -26,7 +26,7 @@ struct RunResult {
   std::vector<std::string> plots;
   std::string plot_warning;
   std::vector<EventRecord> events;
-  int failed_steps = 0;  ///< Controller updates whose status was not optimal.
+  int failed_steps = 0;  ///< Controller updates not solved as posed (status neither optimal nor limit-violated).
   std::string first_failure;  ///< "t = ...: status: message" of the first one.
 };
 

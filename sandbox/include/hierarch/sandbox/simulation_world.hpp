@@ -7,6 +7,7 @@
 // Bullet and Hierarch's conventions are BulletStateMapping's. step() and the
 // queries do not allocate.
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointFeedback.h>
@@ -30,6 +31,9 @@ struct SimulationOptions {
   double period = 0.001;  ///< Fixed Bullet step = the controller's control period (s).
   bool gravity = true;    ///< The model's gravity vector, or none.
   double robot_friction = 0.8;
+  /// Bullet joint-limit constraints at the URDF's position limits (the
+  /// robot's end stops), for every joint with finite limits.
+  bool joint_end_stops = true;
 };
 
 class SimulationWorld {
@@ -54,8 +58,12 @@ class SimulationWorld {
   void readRobotState(RobotState& state) const;
   /// Actuated joint torques for the next step (size model.numActuated()).
   void setTorques(const VectorX& tau);
-  /// One Bullet step of `period` with the torques and the spring forces.
+  /// One Bullet step of `period` with the torques, the spring forces and the external force.
   void step();
+  /// An external force (N, world axes) on a robot link (robotLink(), >= -1),
+  /// applied at `point` (world) during every following step until cleared.
+  void setExternalForce(int robot_link, const Vector3& force, const Vector3& point);
+  void clearExternalForce() { external_link_ = kNoLink; }
   double time() const { return time_; }
   double period() const { return options_.period; }
 
@@ -127,6 +135,7 @@ class SimulationWorld {
 
  private:
   void syncKinematics();
+  void addJointEndStops();
   template <typename Visit>
   void forEachRobotContact(int robot_link, const btCollisionObject* object, Visit&& visit) const;
   btAlignedObjectArray<btQuaternion> scratch_rotations_;
@@ -150,6 +159,11 @@ class SimulationWorld {
   BulletStateMapping mapping_;
   BulletLinkColliders colliders_;
   std::vector<Object> objects_;
+  std::vector<std::unique_ptr<btMultiBodyConstraint>> end_stops_;
+  static constexpr int kNoLink = -3;
+  int external_link_ = kNoLink;
+  Vector3 external_force_ = Vector3::Zero(), external_point_ = Vector3::Zero();
+  void applyExternalForce();
   struct FtSensorLink {
     std::string joint;
     int link = -1;                 ///< Bullet link of the sensor's child (the sensor frame's link)

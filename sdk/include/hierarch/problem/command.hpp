@@ -18,10 +18,21 @@ struct TaskReport {
   double objective_residual = 0.0;
 };
 
+/// Why a step could not be solved as posed: the hard inequality row that
+/// needed the largest widening (ElasticRelaxation), and the level.
+struct FailureCause {
+  int constraint = -1;  ///< Index in the controller's constraints; -1: not an inequality (or not infeasible)
+  int row = -1;         ///< Inequality row of that constraint
+  bool lower = true;    ///< Its lower side (l <= a x) was short
+  double by = 0.0;      ///< By how much (the row's units)
+  int level = -1;       ///< Failed level of a level-by-level solver (hqp); -1 otherwise
+};
+
 /// What the controller returns each period. Never holds a non-finite number.
-/// On failure (status != Optimal) it holds the fallback: tau = gravity
-/// compensation of the actuated joints minus `fallback_damping` times their
-/// velocity (zero when the state itself is invalid), qdd and wrenches zero.
+/// Unless isSolverOutput(status), it holds the fallback (docs/config.md,
+/// "Command and failure"): tau = gravity compensation of the actuated joints
+/// minus `fallback.damping` times their velocity, clipped to the torque
+/// bounds (zero when the state itself is invalid), qdd and wrenches zero.
 struct Command {
   VectorX tau;       ///< Actuated joint torques.
   VectorX qdd;       ///< nv
@@ -29,6 +40,7 @@ struct Command {
   std::vector<TaskReport> tasks;
   SolveStatus status = SolveStatus::NotConfigured;
   std::string message;  ///< Why, when status != Optimal.
+  FailureCause cause;   ///< Set when the hard constraints were infeasible (status infeasible or relaxed).
   int iterations = 0;
   double solve_time_us = 0.0;
 };

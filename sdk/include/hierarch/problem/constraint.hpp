@@ -2,6 +2,7 @@
 // A constraint writes hard rows over the decision vector: equalities
 // A_eq x = b_eq and inequalities l <= A_in x <= u. Every hierarchy solver
 // enforces them at every level.
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,25 @@ class Constraint {
   }
   /// Whether the constraint is enabled (always true for one that cannot be switched).
   virtual bool enabled() const { return true; }
+
+  /// What inequality row `row` bounds, for messages ("joint 'knee'",
+  /// "contact 'l_foot' facet 3"): at most `size` characters, written with no
+  /// allocation (it runs inside the control step when a step fails). The
+  /// default writes "row <row>".
+  virtual void describeInequality(int row, char* text, std::size_t size) const;
+
+  /// Whether an infeasible step may relax these rows before the others
+  /// (ElasticRelaxation tries with the others held first). Actuator limits,
+  /// which a real robot cannot exceed, say no (torque-limits). Default: yes.
+  virtual bool relaxableFirst() const { return true; }
+
+  /// Widens inequality row `row` to [lower - by, upper + by] (by >= 0) until
+  /// the next update(): the Controller's `relax` fallback (docs/config.md)
+  /// uses it to re-solve a step that was infeasible. Allocation-free.
+  void relaxInequality(int row, double by) {
+    lower_[row] -= by;
+    upper_[row] += by;
+  }
 
   int numEqualities() const { return static_cast<int>(b_eq_.size()); }
   int numInequalities() const { return static_cast<int>(lower_.size()); }

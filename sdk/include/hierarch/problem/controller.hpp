@@ -7,6 +7,8 @@
 
 #include "hierarch/problem/command.hpp"
 #include "hierarch/problem/cosine_ramp.hpp"
+#include "hierarch/problem/elastic_relaxation.hpp"
+#include "hierarch/problem/fallback_policy.hpp"
 #include "hierarch/problem/hierarchy_solver.hpp"
 #include "hierarch/problem/priority_schedule.hpp"
 #include "hierarch/registry/plugin_registry.hpp"
@@ -42,6 +44,8 @@ class Controller {
   double controlPeriod() const { return dt_; }
   /// The configuration's initial state (neutral and at rest by default).
   const RobotState& initialState() const { return initial_state_; }
+  /// What the controller commands when a step fails (the `fallback:` node).
+  const FallbackPolicy& fallbackPolicy() const { return fallback_; }
 
   /// What the solver does not honour of this configuration (stated once, at
   /// set-up and after every structural change; `hierarch solve` prints them).
@@ -129,6 +133,9 @@ class Controller {
   void checkUnenforcedRows();
   void solveStep(const RobotState& state, double time);
   void writeFallback(const RobotState& state, bool state_valid);
+  void clampToTorqueBounds();
+  void recoverInfeasibleStep(const ControlContext& ctx);
+  void describeFailureCause(bool relaxed);
   int requireTask(const std::string& name) const;
 
   Model model_;
@@ -146,7 +153,9 @@ class Controller {
   std::unique_ptr<HierarchySolver> solver_;
   SolverOutput output_;
   Command command_;
-  double fallback_damping_ = 0.0;
+  FallbackPolicy fallback_;
+  ElasticRelaxation relaxation_;
+  static constexpr std::size_t kMessageCapacity = 512;
   VectorX residual_buffer_, check_buffer_;
   // Run-time hierarchy: per task, in task order.
   std::vector<ScalarRamp> weight_ramps_;

@@ -52,6 +52,9 @@ struct SolverOutput {
   /// quantity its QP minimises, eq. 19a); NaN means "the task residual".
   VectorX task_objectives;
   const char* message = "";
+  /// The priority level whose QP failed (0 = the highest), when the solver
+  /// solves level by level (hqp); -1 otherwise or on success.
+  int failed_level = -1;
 };
 
 class HierarchySolver {

@@ -26,6 +26,8 @@ class JointProbe : public Probe {
   std::vector<int> actuated_v_cols_;  ///< v_ columns of the actuated joints
   int jerk_col_ = -1, jerk_integral_col_ = -1;
   VectorX torque_limit_, velocity_limit_;
+  std::vector<int> limited_q_cols_;        ///< q_ columns of the one-DoF joints
+  VectorX position_lower_, position_upper_;  ///< their URDF limits
 };
 
 }  // namespace hierarch::sandbox

@@ -13,6 +13,7 @@
 #include "hierarch/problem/robot_state.hpp"
 #include "hierarch/sandbox/gnuplot_plots.hpp"
 #include "hierarch/sandbox/run_metrics.hpp"
+#include "hierarch/sandbox/scenario_director.hpp"
 #include "hierarch/sandbox/simulation_log.hpp"
 
 namespace hierarch::sandbox {
@@ -40,6 +41,8 @@ class Probe {
   virtual void finish(SimulationLog& /*log*/, RunMetrics& /*metrics*/) {}
   /// The probe's plot panels.
   virtual void addPlots(PlotRequest& /*plot*/) const {}
+  /// Lines the probe adds to events.csv (read after finish()); nullptr: none.
+  virtual const std::vector<EventRecord>* events() const { return nullptr; }
 };
 
 }  // namespace hierarch::sandbox

@@ -1,0 +1,24 @@
+# Scenario H5 — pushes (issue 14): humanoid32 balancing on both feet (the
+# H2(a) controller, h2a_controller.yaml: tsid force distribution; also
+# --solver hqp | weighted | ghc) under a seeded random sequence of horizontal
+# pushes at the chest, one every 2 s, each 0.1 s long, its size uniform in
+# [0.5, 8] N s and its direction uniform, for 10 simulated minutes. Each push
+# is judged over the 2 s after it (no fall, no step not solved as posed, no
+# foot slip over 1 cm); metrics.json reports the largest impulse survived per
+# direction (docs/results.md, H5). The test runs the first pushes only.
+# Run:  build/bin/hierarch sandbox run sandbox/scenarios/h5_pushes.yaml [--solver hqp|weighted|ghc] [--duration 20]
+name: h5_pushes
+controller: h2a_controller.yaml
+duration: 600
+gravity: true
+scene:
+  - {name: floor, type: plane, normal: [0, 0, 1], offset: 0, friction: 1.0}
+feet:
+  - {frame: l_sole, size: [0.14, 0.06]}
+  - {frame: r_sole, size: [0.14, 0.06]}
+com_task: com
+pushes:
+  frame: chest_link
+  duration: 0.1
+  random: {start: 1.0, every: 2.0, impulse: [0.5, 8.0], seed: 1}
+  judge: {window: 2.0, max_slip: 0.01, fall_height: 0.8}
