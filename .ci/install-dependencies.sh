@@ -10,6 +10,7 @@ packages=(
   coinor-libipopt-dev libnlopt-cxx-dev
   libgtest-dev libbenchmark-dev
   gnuplot-nox
+  nodejs npm chromium
 )
 
 missing=()

@@ -18,10 +18,12 @@ int runModelInfo(const std::vector<std::string>& args);
 int runModelCheck(const std::vector<std::string>& args);
 int runSolve(const std::vector<std::string>& args);
 int runSandboxRun(const std::vector<std::string>& args);
+int runReplay(const std::vector<std::string>& args);
 
 extern const char* const kModelInfoUsage;
 extern const char* const kModelCheckUsage;
 extern const char* const kSolveUsage;
 extern const char* const kSandboxRunUsage;
+extern const char* const kReplayUsage;
 
 }  // namespace hierarch::cli

@@ -20,7 +20,9 @@ const Subcommand kCommands[] = {
     {"solve", "", hierarch::cli::kSolveUsage,
      "solve one control instant of a YAML configuration", hierarch::cli::runSolve},
     {"sandbox", "run", hierarch::cli::kSandboxRunUsage,
-     "run a scenario in closed loop in the Bullet sandbox (log, metrics, plots)", hierarch::cli::runSandboxRun},
+     "run a scenario in closed loop in the Bullet sandbox (log, metrics, plots, replay page)", hierarch::cli::runSandboxRun},
+    {"replay", "", hierarch::cli::kReplayUsage,
+     "write the browser replay page of an existing sandbox run", hierarch::cli::runReplay},
 };
 
 void printHelp(std::ostream& out) {

@@ -12,15 +12,16 @@
 namespace hierarch::cli {
 
 const char* const kSandboxRunUsage =
-    "hierarch sandbox run SCENARIO.yaml [--solver NAME] [--out DIR] [--duration S] [--no-plots]\n"
+    "hierarch sandbox run SCENARIO.yaml [--solver NAME] [--out DIR] [--duration S] [--no-plots] [--no-replay]\n"
     "  Runs SCENARIO in closed loop in the Bullet sandbox (docs/sandbox.md): the controller of the\n"
     "  scenario drives the simulated robot by torques each control period, the timeline and state\n"
-    "  machine change targets and priorities. Writes DIR/log.csv, DIR/events.csv, DIR/metrics.json\n"
-    "  and PNG plots (gnuplot, when installed). DIR defaults to sandbox-out/<scenario name>.\n"
+    "  machine change targets and priorities. Writes DIR/log.csv, DIR/events.csv, DIR/metrics.json,\n"
+    "  DIR/scene.json, PNG plots (gnuplot, when installed) and DIR/replay.html, the browser replay\n"
+    "  (docs/replay.md; --no-replay: none). DIR defaults to sandbox-out/<scenario name>.\n"
     "  Exit code 0 when every control step was solved, 1 otherwise, 2 on bad input.\n";
 
 int runSandboxRun(const std::vector<std::string>& args) {
-  const CommandLine cl = parseCommandLine(args, {"--no-plots"}, {"--solver", "--out", "--duration"});
+  const CommandLine cl = parseCommandLine(args, {"--no-plots", "--no-replay"}, {"--solver", "--out", "--duration"});
   if (cl.positional.size() != 1) throw UsageError("expects exactly one scenario file");
   sandbox::RunOptions options;
   options.solver = cl.option("--solver", "");
@@ -36,6 +37,7 @@ int runSandboxRun(const std::vector<std::string>& args) {
                        std::to_string(static_cast<int>(sandbox::kMaxScenarioDuration)) + ", got '" + text + "'");
   }
   options.plots = !cl.has("--no-plots");
+  options.replay = !cl.has("--no-replay");
   ProgressBar bar;
   options.progress = [&bar](double t, double total) { bar.update(t, total); };
   const sandbox::RunResult r = sandbox::runScenario(cl.positional[0], options);
@@ -58,8 +60,9 @@ int runSandboxRun(const std::vector<std::string>& args) {
     std::printf("\n");
   }
   if (!r.plot_warning.empty()) std::fprintf(stderr, "warning: %s\n", r.plot_warning.c_str());
-  std::printf("outputs in %s: log.csv, events.csv, metrics.json%s\n", r.out_dir.c_str(),
-              r.plots.empty() ? "" : ", plots *.png");
+  if (!r.replay_warning.empty()) std::fprintf(stderr, "note: %s\n", r.replay_warning.c_str());
+  std::printf("outputs in %s: log.csv, events.csv, metrics.json, scene.json%s%s\n", r.out_dir.c_str(),
+              r.replay_html.empty() ? "" : ", replay.html", r.plots.empty() ? "" : ", plots *.png");
   return r.failed_steps == 0 ? 0 : 1;
 }
 

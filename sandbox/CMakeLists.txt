@@ -31,16 +31,30 @@ add_library(hierarch_sandbox SHARED
   src/probes/end_effector_probe.cpp
   src/probes/solver_probe.cpp
   src/probes/balance_probe.cpp
+  src/probes/link_contact_probe.cpp
+  src/probes/task_frame_probe.cpp
+  # the browser replay of a run (docs/replay.md): scene.json and replay.html
+  src/scene_description.cpp
+  src/log_table.cpp
+  src/replay_log_data.cpp
+  src/replay_assets.cpp
+  src/replay_page.cpp
   src/simulation_runner.cpp
 )
 add_library(hierarch::sandbox ALIAS hierarch_sandbox)
+
+# The replay page's script, bundled with npm at build time (replay/CMakeLists.txt:
+# HIERARCH_BUILD_REPLAY, HIERARCH_HAS_REPLAY, HIERARCH_REPLAY_ASSETS_DIR).
+add_subdirectory(replay)
+set_source_files_properties(src/replay_assets.cpp PROPERTIES COMPILE_DEFINITIONS
+  "HIERARCH_REPLAY_BUILD_DIR=\"${HIERARCH_REPLAY_ASSETS_DIR}\";HIERARCH_REPLAY_INSTALL_DIR=\"${HIERARCH_REPLAY_INSTALL_DIR}\"")
 target_include_directories(hierarch_sandbox PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${HIERARCH_INSTALL_INCLUDE_DIR}>)
 target_include_directories(hierarch_sandbox PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(hierarch_sandbox
   PUBLIC hierarch PkgConfig::BULLET
-  PRIVATE ${urdfdom_LIBRARIES} hierarch_warnings)
+  PRIVATE ${urdfdom_LIBRARIES} ${CMAKE_DL_LIBS} hierarch_warnings)
 set_target_properties(hierarch_sandbox PROPERTIES
   EXPORT_NAME sandbox
   VERSION ${PROJECT_VERSION} SOVERSION 0

@@ -76,6 +76,11 @@ function(hierarch_allocation_test name)
 endfunction()
 hierarch_allocation_test(no_allocation_test model/no_allocation_test.cpp)
 
+# The replay page in headless Chromium (label browser; skipped without node, Chromium or npm).
+if(HIERARCH_BUILD_SANDBOX)
+  add_subdirectory(browser)
+endif()
+
 # The command line (cli/): without the sandbox, `model check` and `sandbox run` say so.
 if(HIERARCH_BUILD_SANDBOX)
   set(HIERARCH_CLI_HAS_SANDBOX 1)
@@ -86,6 +91,9 @@ hierarch_test(model_cli_test cli/model_cli_test.cpp)
 target_compile_definitions(model_cli_test PRIVATE HIERARCH_CLI="$<TARGET_FILE:hierarch_cli>"
   HIERARCH_CLI_HAS_SANDBOX=${HIERARCH_CLI_HAS_SANDBOX})
 add_dependencies(model_cli_test hierarch_cli)
+hierarch_test(replay_cli_test cli/replay_cli_test.cpp SANDBOX)
+target_compile_definitions(replay_cli_test PRIVATE HIERARCH_CLI="$<TARGET_FILE:hierarch_cli>")
+add_dependencies(replay_cli_test hierarch_cli)
 
 # Problem formulation: tasks (plugins loaded by the registry at run time).
 hierarch_sdk_test(task_rows_test tasks/task_rows_test.cpp)
@@ -174,7 +182,7 @@ target_compile_definitions(ghc_no_allocation_test PRIVATE HIERARCH_CONFIGS_DIR="
 if(HIERARCH_BUILD_SANDBOX)
 foreach(sandbox_test scenario_parsing_test spring_table_test k1_run_test kuka_scenarios_test balance_scenarios_test
     table_push_scenarios_test icub_balance_test icub_table_push_test icub_ft_sensing_test robot_colliders_test
-    balance_h2b_test log_instant_test)
+    balance_h2b_test log_instant_test replay_page_test)
   hierarch_test(${sandbox_test} sandbox/${sandbox_test}.cpp SANDBOX)
   target_compile_definitions(${sandbox_test} PRIVATE HIERARCH_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/sandbox/scenarios")
   add_dependencies(${sandbox_test} hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_ghc

@@ -17,10 +17,15 @@
 #include "hierarch/sandbox/probes/ft_sensing_probe.hpp"
 #include "hierarch/sandbox/probes/hierarchy_probe.hpp"
 #include "hierarch/sandbox/probes/joint_probe.hpp"
+#include "hierarch/sandbox/probes/link_contact_probe.hpp"
 #include "hierarch/sandbox/probes/obstacle_probe.hpp"
 #include "hierarch/sandbox/probes/scene_contact_probe.hpp"
 #include "hierarch/sandbox/probes/scene_lookup.hpp"
 #include "hierarch/sandbox/probes/solver_probe.hpp"
+#include "hierarch/sandbox/probes/task_frame_probe.hpp"
+#include "hierarch/sandbox/replay_assets.hpp"
+#include "hierarch/sandbox/replay_page.hpp"
+#include "hierarch/sandbox/scene_description.hpp"
 #include "hierarch/sandbox/scenario_director.hpp"
 #include "hierarch/sandbox/simulation_world.hpp"
 
@@ -84,6 +89,8 @@ Probes makeProbes(const Scenario& scenario, Controller& controller, SimulationWo
   p.add(EndEffectorProbe::create(scenario, controller, obstacle ? obstacle->frame() : std::string(), world, log));
   p.solver = p.add(std::make_unique<SolverProbe>(log));
   if (!scenario.feet.empty()) p.add(std::make_unique<BalanceProbe>(scenario, controller, scene, log));
+  p.add(std::make_unique<LinkContactProbe>(world, log));
+  p.add(std::make_unique<TaskFrameProbe>(controller, world, log));
   return p;
 }
 
@@ -110,6 +117,37 @@ void writeOutputs(const SimulationLog& log, const ScenarioDirector& director, Ru
   writeEvents(result.events_csv, director.events(), result.metrics.sim_time);
   std::ofstream(result.metrics_json) << metricsJson(result.metrics);
   result.events = director.events();
+}
+
+/// DIR/scene.json, what the replay page draws beside the log.
+void writeSceneDescription(const Scenario& scenario, const Controller& controller, const ScenarioDirector& director,
+                           const Probes& probes, RunResult& result) {
+  SceneDescription scene;
+  scene.scenario = &scenario;
+  scene.model = &controller.model();
+  scene.solver = result.metrics.solver;
+  scene.control_period = controller.controlPeriod();
+  scene.sim_time = result.metrics.sim_time;
+  scene.phases = director.phases();
+  for (const auto& probe : probes.all) probe->describeReplay(scene.channels);
+  result.scene_json = (std::filesystem::path(result.out_dir) / "scene.json").string();
+  std::ofstream(result.scene_json) << sceneDescriptionJson(scene);
+}
+
+/// DIR/replay.html when the build has the replay assets (a warning otherwise).
+void writeReplay(const SimulationLog& log, RunResult& result) {
+  const std::string assets = replayAssetsDirectory();
+  if (assets.empty()) {
+    result.replay_warning = "no replay.html: this build has no replay page assets (npm was not available, docs/replay.md)";
+    return;
+  }
+  try {
+    ReplayPageOptions options;
+    options.assets_dir = assets;
+    result.replay_html = writeReplayPage(result.out_dir, log, options).path;
+  } catch (const ReplayError& e) {
+    result.replay_warning = std::string("no replay.html: ") + e.what();
+  }
 }
 
 void drawProbePlots(const Scenario& scenario, const SimulationLog& log, const Probes& probes, RunResult& result) {
@@ -202,6 +240,8 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
   result.out_dir =
       options.out_dir.empty() ? (std::filesystem::path("sandbox-out") / scenario.name).string() : options.out_dir;
   writeOutputs(log, director, result);
+  writeSceneDescription(scenario, *controller, director, probes, result);
+  if (options.replay) writeReplay(log, result);
   if (options.plots) drawProbePlots(scenario, log, probes, result);
   return result;
 }

@@ -7,6 +7,7 @@
 #include <BulletCollision/CollisionShapes/btSphereShape.h>
 #include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "hierarch/model/model_error.hpp"
@@ -255,6 +256,21 @@ Vector3 SimulationWorld::contactForce(int robot_link, int object, Vector3* centr
   }
   if (centroid != nullptr) *centroid = weight > 0.0 ? Vector3(weighted / weight) : Vector3::Zero();
   return total;
+}
+
+void SimulationWorld::linkContacts(int object, std::vector<LinkContact>& per_link) const {
+  std::fill(per_link.begin(), per_link.end(), LinkContact());
+  const btCollisionObject* target = objects_[object].collider;
+  if (target == nullptr) return;
+  forEachRobotContact(kAllLinks, target, [&](const btManifoldPoint& pt, bool robot_on_a, int link) {
+    LinkContact& c = per_link[link + 1];
+    c.force += contactForceOnRobot(pt, robot_on_a, options_.period);
+    const double w = pt.getAppliedImpulse();
+    const Vector3 at = fromBullet(robot_on_a ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB());
+    // Running weighted mean of the points (the weight of the points so far: normal_impulse).
+    if (w > 0.0) c.point += (w / (c.normal_impulse + w)) * (at - c.point);
+    c.normal_impulse += std::max(w, 0.0);
+  });
 }
 
 int SimulationWorld::addFtSensor(const std::string& fixed_joint) {

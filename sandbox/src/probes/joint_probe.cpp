@@ -13,7 +13,11 @@ JointProbe::JointProbe(const Controller& controller, double dt, SimulationLog& l
   for (int i = 0; i < model.nq; ++i) {
     std::string name = "q" + std::to_string(i);
     for (const Body& b : model.bodies)
-      if (b.nq == 1 && b.idx_q == i) name = "q_" + b.joint_name;
+      if (b.nq == 1 && b.idx_q == i) {
+        name = "q_" + b.joint_name;
+        joint_columns_.emplace_back(b.joint_name, name);
+      }
+    if (model.base == BaseType::Floating && i < 7) base_columns_.push_back(name);
     q_cols_.push_back(log.addColumn(name));
   }
   for (int i = 0; i < model.nv; ++i) v_cols_.push_back(log.addColumn("v_" + model.velocity_names[i]));
@@ -67,6 +71,11 @@ void JointProbe::addPlots(PlotRequest& plot) const {
   plot.velocity_limit = velocity_limit_;
   plot.torque_limit = torque_limit_;
   plot.jerk_integral = jerk_integral_col_;
+}
+
+void JointProbe::describeReplay(ReplayChannels& channels) const {
+  channels.base_columns = base_columns_;
+  channels.joint_columns = joint_columns_;
 }
 
 }  // namespace hierarch::sandbox

@@ -2,7 +2,8 @@
 // Runs a scenario in closed loop: builds the controller and the simulation
 // world, steps them together for the scenario's duration (the director firing
 // events), and writes DIR/log.csv, DIR/events.csv, DIR/metrics.json and the
-// plots. The loop itself does not allocate: the log rows are preallocated.
+// plots, DIR/scene.json and, when the replay assets were built, DIR/replay.html
+// (docs/replay.md). The loop itself does not allocate: the log rows are preallocated.
 #include <functional>
 #include <string>
 #include <vector>
@@ -16,13 +17,16 @@ struct RunOptions {
   std::string out_dir;      ///< "" = sandbox-out/<scenario name>
   double duration = -1.0;   ///< > 0: replaces the scenario's duration.
   bool plots = true;
+  bool replay = true;       ///< write DIR/replay.html (when the build has the replay assets)
   /// Called about every 1% of the run with (sim time, duration).
   std::function<void(double, double)> progress;
 };
 
 struct RunResult {
   RunMetrics metrics;
-  std::string out_dir, log_csv, events_csv, metrics_json;
+  std::string out_dir, log_csv, events_csv, metrics_json, scene_json;
+  std::string replay_html;     ///< "" when no page was written (see replay_warning)
+  std::string replay_warning;
   std::vector<std::string> plots;
   std::string plot_warning;
   std::vector<EventRecord> events;

@@ -86,6 +86,20 @@ class SimulationWorld {
   /// the origin when there is no force.
   Vector3 contactForce(int robot_link, int object, Vector3* centroid = nullptr) const;
 
+  /// One robot link's share of an object's contact in the last step.
+  struct LinkContact {
+    Vector3 force = Vector3::Zero();  ///< Normal and friction impulses / period (N, world axes), on the robot.
+    Vector3 point = Vector3::Zero();  ///< Normal-impulse-weighted mean of its contact points (world).
+    double normal_impulse = 0.0;      ///< Sum of the points' normal impulses (the weight of `point`).
+  };
+  /// Number of Bullet links of the robot, the base included (robot link l is index l + 1).
+  int numRobotLinks() const { return robot_.multibody->getNumLinks() + 1; }
+  /// The contact of `object` with every robot link in the last step:
+  /// per_link[l + 1] for Bullet link l (-1 the base); per_link must have
+  /// numRobotLinks() entries, all overwritten (zero without contact). Does not
+  /// allocate.
+  void linkContacts(int object, std::vector<LinkContact>& per_link) const;
+
   /// Six-axis F/T sensor at a URDF fixed joint (docs/estimation.md §5).
   /// Returns its index. Throws ModelError when the name is not a fixed joint
   /// of the URDF, std::invalid_argument when it is added twice. Call before

@@ -18,10 +18,13 @@ class JointProbe : public Probe {
   void recordInstant(const ProbeInstant& now, double* row) override;
   void finish(SimulationLog& log, RunMetrics& metrics) override;
   void addPlots(PlotRequest& plot) const override;
+  void describeReplay(ReplayChannels& channels) const override;
 
  private:
   const Model& model_;
   double dt_;
+  std::vector<std::string> base_columns_;  ///< floating base: q0 ... q6
+  std::vector<std::pair<std::string, std::string>> joint_columns_;  ///< joint, its q column
   std::vector<int> q_cols_, v_cols_, tau_cols_, qdd_cols_;
   std::vector<int> actuated_v_cols_;  ///< v_ columns of the actuated joints
   int jerk_col_ = -1, jerk_integral_col_ = -1;

@@ -12,6 +12,7 @@
 #include "hierarch/problem/command.hpp"
 #include "hierarch/problem/robot_state.hpp"
 #include "hierarch/sandbox/gnuplot_plots.hpp"
+#include "hierarch/sandbox/replay_channels.hpp"
 #include "hierarch/sandbox/run_metrics.hpp"
 #include "hierarch/sandbox/simulation_log.hpp"
 
@@ -40,6 +41,8 @@ class Probe {
   virtual void finish(SimulationLog& /*log*/, RunMetrics& /*metrics*/) {}
   /// The probe's plot panels.
   virtual void addPlots(PlotRequest& /*plot*/) const {}
+  /// The probe's columns that the replay page reads (scene.json).
+  virtual void describeReplay(ReplayChannels& /*channels*/) const {}
 };
 
 }  // namespace hierarch::sandbox
