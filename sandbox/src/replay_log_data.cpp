@@ -20,38 +20,30 @@ bool isBaseCoordinate(const std::string& name) {
   return true;
 }
 
-void appendNumber(std::string& out, double x) {
-  if (!std::isfinite(x)) {
-    out += "null";
-    return;
-  }
+/// A value as the page carries it: %.6g, null for NaN.
+std::string numberText(double x) {
+  if (!std::isfinite(x)) return "null";
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.6g", x);
-  out += buffer;
+  return buffer;
 }
 
-/// Same value (NaN equal to NaN) in every kept row.
-template <typename Log>
-bool isConstant(const Log& log, int c, const std::vector<int>& rows) {
-  const double first = log.at(rows.front(), c);
-  for (const int r : rows) {
-    const double x = log.at(r, c);
-    if (!(x == first || (std::isnan(x) && std::isnan(first)))) return false;
-  }
-  return true;
-}
-
+/// The column's values in the kept rows; one value when they all read the same.
 template <typename Log>
 void appendColumn(std::string& out, const Log& log, int c, const std::vector<int>& rows) {
-  if (isConstant(log, c, rows)) {
-    appendNumber(out, log.at(rows.front(), c));
+  std::vector<std::string> values;
+  values.reserve(rows.size());
+  bool constant = true;
+  for (const int r : rows) {
+    values.push_back(numberText(log.at(r, c)));
+    constant = constant && values.back() == values.front();
+  }
+  if (constant) {
+    out += values.front();
     return;
   }
   out += '[';
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    if (k) out += ',';
-    appendNumber(out, log.at(rows[k], c));
-  }
+  for (std::size_t k = 0; k < values.size(); ++k) out += (k ? "," : "") + values[k];
   out += ']';
 }
 
@@ -86,8 +78,7 @@ std::string replayLogJson(const Log& log, double rate_hz) {
   const int time_col = log.column("time");
   if (time_col < 0) throw std::runtime_error("the log has no 'time' column");
   const std::vector<int> rows = decimatedRows(log, time_col, rate_hz);
-  std::string out = "{\"rate\":";
-  appendNumber(out, rate_hz);
+  std::string out = "{\"rate\":" + numberText(rate_hz);
   out += ",\"rows\":" + std::to_string(rows.size()) + ",\"time\":[";
   for (std::size_t k = 0; k < rows.size(); ++k) {
     if (k) out += ',';

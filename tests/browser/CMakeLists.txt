@@ -20,3 +20,7 @@ endfunction()
 
 hierarch_browser_test(browser_replay_k1 k1_priority_switching 3 end_effector)
 hierarch_browser_test(browser_replay_h1 h1_table_push_t008 3 rh_pos --screenshot ${CMAKE_CURRENT_BINARY_DIR}/replay_h1.png)
+# The real iCub (meshes only: drawn from its robot_colliders and its kinematic tree); skipped without ../shared/models.
+get_filename_component(shared_models ${PROJECT_SOURCE_DIR}/../shared/models ABSOLUTE)
+hierarch_browser_test(browser_replay_icub_h1 icub/h1_table_push_t008 1.5 rh_pos
+  --requires ${shared_models}/icub_genova04/model.urdf)

@@ -6,10 +6,13 @@
 //   - every scene object of scene.json is in the page's scene;
 //   - moving the slider moves the tracked link, to where Bullet had it (the
 //     page's forward kinematics against the log's pos_<task>_* columns);
+//   - playing advances the time;
 //   - contact arrows are shown when the log has contacts;
 //   - no script error, no console error, no request that leaves the file.
 // Exit code 0 pass, 1 fail, 77 skipped (no Chromium, no npm packages, a build
-// without the replay page).
+// without the replay page, or the file of --requires absent).
+// usage: node replay_page_test.mjs --hierarch BIN --scenario YAML --duration S --task TASK --out DIR
+//        --modules NODE_MODULES [--screenshot PNG] [--requires FILE] [--chromium PATH]
 import { spawnSync } from 'node:child_process';
 import { existsSync, statSync } from 'node:fs';
 import { createRequire } from 'node:module';
@@ -111,6 +114,16 @@ async function checkScene(page) {
   check(expected.objects.length > 0 && absent.length === 0, `the scene objects ${expected.objects.join(', ')} are in the page`);
 }
 
+async function checkPlayback(page) {
+  await page.locator('#slider').fill('0');
+  await page.locator('#speed').selectOption('1');
+  await page.locator('#play').click();
+  await page.waitForTimeout(800);
+  await page.locator('#play').click();
+  const time = await page.evaluate(() => window.hierarchReplay.time());
+  check(time > 0.3 && time < 3, `play at 1x for 0.8 s wall, then pause: t = ${time.toFixed(3)} s`);
+}
+
 async function checkContactArrows(page) {
   const hasContacts = await page.evaluate(() => {
     const columns = JSON.parse(document.getElementById('hierarch-replay-data').textContent).log.columns;
@@ -123,6 +136,7 @@ async function checkContactArrows(page) {
 
 async function main() {
   const args = parseArgs(process.argv.slice(2));
+  if (args.requires && !existsSync(args.requires)) skip(`${args.requires} is absent`);
   if (!existsSync(args.chromium)) skip(`no Chromium at ${args.chromium} (Debian package chromium)`);
   if (!existsSync(join(args.modules, 'playwright-core'))) skip(`no playwright-core in ${args.modules} (a build without npm)`);
   const { chromium } = createRequire(join(resolve(args.modules), 'noop.js'))('playwright-core');
@@ -132,6 +146,7 @@ async function main() {
   try {
     await checkScene(page);
     await checkSlider(page, args);
+    await checkPlayback(page);
     await checkContactArrows(page);
     if (args.screenshot) {
       await page.locator('#slider').fill(String(Math.round((await page.evaluate(() => window.hierarchReplay.rows())) * 0.62)));

@@ -3,14 +3,13 @@
 // opened offline), else its collision primitives, plus the scenario's
 // `robot_colliders:`; links left without any shape get a small sphere and a
 // segment to their parent, so that a mesh-only robot (iCub) still shows its
-// kinematic tree.
+// kinematic tree (leaf frames such as skin taxels are not drawn).
 import * as THREE from 'three';
 import { primitiveMesh } from './shapes.js';
 
 const colliderMaterial = new THREE.MeshPhongMaterial({ color: 0x8fa3b8, transparent: true, opacity: 0.85 });
 const addedColliderMaterial = new THREE.MeshPhongMaterial({ color: 0xd9a441, transparent: true, opacity: 0.9 });
 const skeletonMaterial = new THREE.MeshPhongMaterial({ color: 0x5f6b7a });
-const skeletonLineMaterial = new THREE.LineBasicMaterial({ color: 0x3b4450 });
 
 function hasShape(group) {
   let found = false;
@@ -51,17 +50,33 @@ function addRobotColliders(robot, colliders) {
   return dressed;
 }
 
+/** Whether a link has a joint below it (it is no leaf frame such as a skin taxel or a sensor frame). */
+function hasChildJoint(link) {
+  return link.children.some((c) => c.isURDFJoint);
+}
+
+/** A rod from the parent link's origin to the joint's origin (in the parent link). */
+function rod(to) {
+  const length = to.length();
+  const mesh = new THREE.Mesh(new THREE.CylinderGeometry(0.007, 0.007, length, 8), skeletonMaterial);
+  mesh.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), to.clone().normalize());
+  mesh.position.copy(to).multiplyScalar(0.5);
+  return mesh;
+}
+
+/** The kinematic tree of the bare links: a ball at each moving one, rods to their parents. */
 function addSkeleton(robot, bareLinks) {
   for (const name of bareLinks) {
     const link = robot.links[name];
-    const ball = new THREE.Mesh(new THREE.SphereGeometry(0.012, 12, 8), skeletonMaterial);
-    ball.name = `skeleton:${name}`;
-    link.add(ball);
     const joint = link.parent;
-    if (!joint || !joint.isURDFJoint || !joint.parent) continue;
-    const from = new THREE.Vector3(0, 0, 0);
-    const segment = new THREE.BufferGeometry().setFromPoints([from, joint.position.clone()]);
-    joint.parent.add(new THREE.Line(segment, skeletonLineMaterial));
+    const moving = !joint || !joint.isURDFJoint || joint.jointType !== 'fixed';
+    if (moving) {
+      const ball = new THREE.Mesh(new THREE.SphereGeometry(0.013, 12, 8), skeletonMaterial);
+      ball.name = `skeleton:${name}`;
+      link.add(ball);
+    }
+    if (!joint || !joint.isURDFJoint || !joint.parent || joint.position.length() < 1e-4) continue;
+    if (hasChildJoint(link) || moving) joint.parent.add(rod(joint.position)); // leaf frames (taxels, sensors): none
   }
 }
 

@@ -32,7 +32,7 @@ export class Viewer {
     const centre = box.getCenter(new THREE.Vector3());
     const size = Math.max(box.getSize(new THREE.Vector3()).length(), 0.5);
     this.controls.target.copy(centre);
-    this.camera.position.copy(centre).add(new THREE.Vector3(1.1, -1.25, 0.55).multiplyScalar(size));
+    this.camera.position.copy(centre).add(new THREE.Vector3(0.95, -1.05, 0.45).multiplyScalar(size));
     this.camera.near = size / 100;
     this.camera.far = size * 50;
     this.camera.updateProjectionMatrix();

@@ -3,7 +3,8 @@
 // columns it draws (time, phase, q, err_, alpha_, contact_, pos_, target_,
 // table_height_, force_, status_ok), decimated to a rate, as JSON
 // {"rate", "rows", "time": [...], "columns": {name: [...] | constant}}.
-// A column whose value never changes is one number (or null); NaN is null.
+// Values at 6 significant digits; a column that reads the same in every kept
+// row is one number (or null); NaN is null.
 #include <string>
 #include <vector>
 
