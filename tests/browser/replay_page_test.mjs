@@ -114,14 +114,22 @@ async function checkScene(page) {
   check(expected.objects.length > 0 && absent.length === 0, `the scene objects ${expected.objects.join(', ')} are in the page`);
 }
 
+/** Plays at 0.5x for about 0.8 s of wall time (clicks inside the page, timed by it): the time advances half as fast. */
 async function checkPlayback(page) {
   await page.locator('#slider').fill('0');
-  await page.locator('#speed').selectOption('1');
-  await page.locator('#play').click();
+  await page.locator('#speed').selectOption('0.5');
+  const started = await page.evaluate(() => {
+    document.getElementById('play').click();
+    return performance.now();
+  });
   await page.waitForTimeout(800);
-  await page.locator('#play').click();
-  const time = await page.evaluate(() => window.hierarchReplay.time());
-  check(time > 0.3 && time < 3, `play at 1x for 0.8 s wall, then pause: t = ${time.toFixed(3)} s`);
+  const { time, wall } = await page.evaluate((t0) => {
+    document.getElementById('play').click();
+    return { time: window.hierarchReplay.time(), wall: (performance.now() - t0) / 1000 };
+  }, started);
+  await page.locator('#speed').selectOption('1');
+  check(time > 0.5 * 0.5 * wall && time <= 0.5 * wall + 0.01,
+    `play at 0.5x for ${wall.toFixed(3)} s wall, then pause: t = ${time.toFixed(3)} s`);
 }
 
 async function checkContactArrows(page) {
