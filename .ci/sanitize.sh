@@ -22,7 +22,7 @@ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Sanitize \
   -DCMAKE_EXE_LINKER_FLAGS_SANITIZE="$sanitize" \
   -DCMAKE_SHARED_LINKER_FLAGS_SANITIZE="$sanitize" \
   -DCMAKE_MODULE_LINKER_FLAGS_SANITIZE="$sanitize" \
-  -DHIERARCH_BUILD_BENCHMARKS=OFF "${launcher[@]}" > "$root/build-asan.configure.log" 2>&1 \
+  -DHIERARCH_BUILD_BENCHMARKS=OFF -DHIERARCH_BUILD_REPLAY=OFF "${launcher[@]}" > "$root/build-asan.configure.log" 2>&1 \
   || { cat "$root/build-asan.configure.log"; exit 1; }
 cmake --build "$build" -j "$jobs" --target hierarch_sdk_tests
 

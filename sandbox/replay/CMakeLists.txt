@@ -43,6 +43,8 @@ function(hierarch_replay_npm_ci result)
 endfunction()
 
 if(HIERARCH_BUILD_REPLAY)
+  # A new lock file configures again, and so runs npm ci again.
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/package-lock.json)
   hierarch_replay_npm_ci(npm_ready)
   set(HIERARCH_HAS_REPLAY ${npm_ready} CACHE INTERNAL "the replay page assets are built")
 endif()

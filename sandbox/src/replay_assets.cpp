@@ -36,8 +36,9 @@ bool holdsReplayAssets(const std::string& dir) {
 
 std::string replayAssetsDirectory() {
   const char* env = std::getenv("HIERARCH_REPLAY_ASSETS");
-  for (const std::string& dir : {std::string(env ? env : ""), std::string(HIERARCH_REPLAY_BUILD_DIR),
-                                installedAssetsDirectory()})
+  // An installed library first: the build tree it came from may have moved on or be gone.
+  for (const std::string& dir : {std::string(env ? env : ""), installedAssetsDirectory(),
+                                std::string(HIERARCH_REPLAY_BUILD_DIR)})
     if (holdsReplayAssets(dir)) return dir;
   return "";
 }

@@ -2,9 +2,9 @@
 // Where the replay page's built assets are (docs/replay.md): the page
 // template `page.html` and the bundled script `replay.js` (three.js,
 // urdf-loader and the page's modules, built from sandbox/replay with npm at
-// build time). Searched in $HIERARCH_REPLAY_ASSETS, then the build tree's
-// replay/ folder, then PREFIX/share/hierarch/replay beside the installed
-// library PREFIX/lib/libhierarch_sandbox.so.
+// build time). Searched in $HIERARCH_REPLAY_ASSETS, then
+// PREFIX/share/hierarch/replay beside the library PREFIX/lib/libhierarch_sandbox.so
+// (an installed one), then the build tree's replay/ folder.
 #include <string>
 
 namespace hierarch::sandbox {
