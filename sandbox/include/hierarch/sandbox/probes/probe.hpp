@@ -12,6 +12,7 @@
 #include "hierarch/problem/command.hpp"
 #include "hierarch/problem/robot_state.hpp"
 #include "hierarch/sandbox/gnuplot_plots.hpp"
+#include "hierarch/sandbox/replay_channels.hpp"
 #include "hierarch/sandbox/run_metrics.hpp"
 #include "hierarch/sandbox/scenario_director.hpp"
 #include "hierarch/sandbox/simulation_log.hpp"
@@ -43,6 +44,8 @@ class Probe {
   virtual void addPlots(PlotRequest& /*plot*/) const {}
   /// Lines the probe adds to events.csv (read after finish()); nullptr: none.
   virtual const std::vector<EventRecord>* events() const { return nullptr; }
+  /// The probe's columns that the replay page reads (scene.json).
+  virtual void describeReplay(ReplayChannels& /*channels*/) const {}
 };
 
 }  // namespace hierarch::sandbox
