@@ -18,6 +18,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 option(HIERARCH_BUILD_TESTS "Build the test suite" ON)
 option(HIERARCH_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(HIERARCH_BUILD_SANDBOX "Build the Bullet sandbox (and the command line's model check and sandbox run)" ON)
+option(HIERARCH_BUILD_PYTHON "Build the Python bindings (python/; skipped when pybind11 or numpy is missing)" ON)
 
 # Warnings are errors-in-waiting: keep the tree clean under them.
 add_library(hierarch_warnings INTERFACE)
@@ -45,6 +46,10 @@ if(HIERARCH_BUILD_SANDBOX)
 endif()
 # The `hierarch` command line (solve and model info need only the SDK).
 add_subdirectory(cli)
+# `import hierarch` (python/, docs/python.md): built when pybind11 and numpy are found.
+if(HIERARCH_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(HIERARCH_BUILD_TESTS)
   enable_testing()
