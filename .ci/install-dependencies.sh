@@ -10,6 +10,7 @@ packages=(
   coinor-libipopt-dev libnlopt-cxx-dev
   libgtest-dev libbenchmark-dev
   gnuplot-nox
+  pybind11-dev python3-dev python3-numpy python3-pytest
 )
 
 missing=()

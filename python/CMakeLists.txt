@@ -26,6 +26,7 @@ endif()
 message(STATUS "Python bindings: ${Python_EXECUTABLE} (${Python_VERSION}), pybind11 ${pybind11_VERSION}")
 
 set(HIERARCH_PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE INTERNAL "The Python of the bindings (tests run it)")
+set(HIERARCH_PYTHON_VERSION ${Python_VERSION} CACHE INTERNAL "Its version")
 set(HIERARCH_PYTHON_BUILD_DIR ${PROJECT_BINARY_DIR}/python CACHE INTERNAL "PYTHONPATH of the build tree's bindings")
 set(HIERARCH_PYTHON_INSTALL_DIR lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages
     CACHE STRING "Where `cmake --install` puts the hierarch Python package, relative to the prefix")

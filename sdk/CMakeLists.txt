@@ -1,6 +1,7 @@
 add_library(hierarch SHARED
   # rigid-body model
   src/model/urdf_model_builder.cpp
+  src/model/add_frame.cpp
   src/model/model.cpp
   src/model/data.cpp
   src/model/configuration.cpp
@@ -29,6 +30,7 @@ add_library(hierarch SHARED
   src/problem/constraint.cpp
   src/problem/controller.cpp
   src/problem/robot_state_reader.cpp
+  src/problem/declared_frames.cpp
   src/problem/stack_config.cpp
   src/problem/priority_schedule.cpp
   src/problem/controller_hierarchy.cpp

@@ -61,6 +61,9 @@ hierarch_sdk_test(reader_mutation_test fuzz/reader_mutation_test.cpp)
 
 hierarch_test(spatial_test model/spatial_test.cpp)
 hierarch_sdk_test(urdf_model_builder_test model/urdf_model_builder_test.cpp)
+# URDF <mimic> joints (refused, or independent on request) and frames declared in a config.
+hierarch_sdk_test(mimic_joints_test model/mimic_joints_test.cpp)
+hierarch_sdk_test(declared_frames_test problem/declared_frames_test.cpp)
 hierarch_test(configuration_test model/configuration_test.cpp)
 hierarch_test(dynamics_identities_test model/dynamics_identities_test.cpp)
 hierarch_test(bullet_oracle_test model/bullet_oracle_test.cpp SANDBOX)
@@ -114,6 +117,10 @@ add_subdirectory(plugin_template)
 add_subdirectory(examples)
 if(HIERARCH_BUILD_SANDBOX)
   add_subdirectory(installed_sandbox)
+endif()
+# The Python bindings (python/), when they are built: pytest, label `python`.
+if(TARGET _hierarch)
+  add_subdirectory(python)
 endif()
 
 # QP backends: active-set (built in), ipopt and nlopt (plugins, through the registry).

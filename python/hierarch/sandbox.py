@@ -17,12 +17,12 @@ or step a world and a controller yourself:
 import json
 
 try:
-    from ._sandbox import World, run_scenario_files
+    from ._sandbox import DynamicsOracle, World, run_scenario_files
 except ImportError as error:  # a build configured with -DHIERARCH_BUILD_SANDBOX=OFF
     raise ImportError("hierarch.sandbox: this build of Hierarch has no sandbox "
                       "(configure with -DHIERARCH_BUILD_SANDBOX=ON and Bullet installed)") from error
 
-__all__ = ["World", "RunResult", "run_scenario"]
+__all__ = ["DynamicsOracle", "World", "RunResult", "run_scenario"]
 
 
 class RunResult:

@@ -52,6 +52,17 @@ py::array rowsView(const std::vector<Vector6>& rows, py::handle owner) {
                             {static_cast<py::ssize_t>(sizeof(Vector6)), kDouble}, first, owner));
 }
 
+Eigen::Map<const VectorX> vectorArgument(py::handle x, py::object& converted) {
+  using Contiguous = py::array_t<double, py::array::c_style>;
+  if (!py::isinstance<Contiguous>(x)) {
+    converted = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(x);
+    if (!converted) throw py::type_error("expected an array of numbers");
+    x = converted;
+  }
+  const auto a = py::reinterpret_borrow<Contiguous>(x);
+  return Eigen::Map<const VectorX>(a.data(), a.size());
+}
+
 py::array homogeneous(const Transform& pose) {
   py::array_t<double> h({4, 4});
   auto m = h.mutable_unchecked<2>();

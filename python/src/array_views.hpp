@@ -33,6 +33,12 @@ py::array translationsView(const std::vector<Transform>& poses, py::handle owner
 /// A vector of fixed-size vectors (Data::v, a, f) as an n x 6 array.
 py::array rowsView(const std::vector<Vector6>& rows, py::handle owner);
 
+/// A vector argument read without a copy when it is a contiguous float64
+/// numpy array (then nothing is allocated); anything else array-like is
+/// converted into `converted`, which must outlive the returned map.
+/// TypeError when it is not array-like.
+Eigen::Map<const VectorX> vectorArgument(py::handle x, py::object& converted);
+
 /// A pose as a 4 x 4 homogeneous matrix (a copy).
 py::array homogeneous(const Transform& pose);
 

@@ -8,14 +8,19 @@
 #include "argument_checks.hpp"
 #include "array_views.hpp"
 #include "bindings.hpp"
+#include "hierarch/model/add_frame.hpp"
 #include "hierarch/model/configuration.hpp"
 #include "hierarch/model/urdf_model_builder.hpp"
 
 namespace hierarch::python {
 namespace {
 
-UrdfModelOptions urdfOptions(const std::string& base, const std::vector<std::string>& sensor_joints) {
+UrdfModelOptions urdfOptions(const std::string& base, const std::vector<std::string>& sensor_joints,
+                             const std::string& mimic_joints) {
   UrdfModelOptions options;
+  if (mimic_joints == "reject") options.mimic_joints = UrdfModelOptions::MimicJoints::Reject;
+  else if (mimic_joints == "independent") options.mimic_joints = UrdfModelOptions::MimicJoints::Independent;
+  else throw py::value_error("mimic_joints: expected 'reject' or 'independent', got '" + mimic_joints + "'");
   if (base == "auto") options.base = UrdfModelOptions::Base::Auto;
   else if (base == "fixed") options.base = UrdfModelOptions::Base::Fixed;
   else if (base == "floating") options.base = UrdfModelOptions::Base::Floating;
@@ -92,19 +97,34 @@ void bindModel(py::module_& m) {
   py::class_<Model>(m, "Model", "The rigid-body model: bodies in topological order, frames, limits")
       .def_static(
           "from_urdf",
-          [](const std::string& path, const std::string& base, const std::vector<std::string>& sensor_joints) {
-            return buildModelFromUrdfFile(path, urdfOptions(base, sensor_joints));
+          [](const std::string& path, const std::string& base, const std::vector<std::string>& sensor_joints,
+             const std::string& mimic_joints) {
+            return buildModelFromUrdfFile(path, urdfOptions(base, sensor_joints, mimic_joints));
           },
           py::arg("path"), py::arg("base") = "auto", py::arg("sensor_joints") = std::vector<std::string>{},
-          "base: 'auto' (fixed when the root link is 'world'), 'fixed' or 'floating'; raises ModelError")
+          py::arg("mimic_joints") = "reject",
+          "base: 'auto' (fixed when the root link is 'world'), 'fixed' or 'floating'; sensor_joints: fixed joints "
+          "kept (F/T sensors); mimic_joints: 'reject' (a file with <mimic> joints is a ModelError) or "
+          "'independent'. Raises ModelError")
       .def_static(
           "from_urdf_string",
           [](const std::string& xml, const std::string& base, const std::vector<std::string>& sensor_joints,
-             const std::string& source_name) {
-            return buildModelFromUrdfString(xml, urdfOptions(base, sensor_joints), source_name);
+             const std::string& mimic_joints, const std::string& source_name) {
+            return buildModelFromUrdfString(xml, urdfOptions(base, sensor_joints, mimic_joints), source_name);
           },
           py::arg("xml"), py::arg("base") = "auto", py::arg("sensor_joints") = std::vector<std::string>{},
-          py::arg("source_name") = "<string>")
+          py::arg("mimic_joints") = "reject", py::arg("source_name") = "<string>")
+      .def(
+          "add_frame",
+          [](Model& model, const std::string& name, const std::string& parent, const Eigen::Ref<const VectorX>& xyz,
+             const Eigen::Ref<const VectorX>& rpy) {
+            requireSize("xyz", xyz.size(), 3, "position in the parent frame");
+            requireSize("rpy", rpy.size(), 3, "roll, pitch, yaw");
+            return addFrame(model, name, parent, Transform(rotationFromRollPitchYaw(rpy), xyz));
+          },
+          py::arg("name"), py::arg("parent"), py::arg("xyz") = Vector3::Zero().eval(),
+          py::arg("rpy") = Vector3::Zero().eval(),
+          "Adds a frame at (xyz, rpy) in frame `parent` (a link); returns its index. Make Data(model) after it")
       .def_readonly("name", &Model::name)
       .def_readonly("source", &Model::source)
       .def_property_readonly("base", [](const Model& model) { return model.base == BaseType::Floating ? "floating" : "fixed"; })

@@ -7,6 +7,7 @@
 
 #include "argument_checks.hpp"
 #include "array_views.hpp"
+#include "hierarch/sandbox/bullet_dynamics_oracle.hpp"
 #include "hierarch/sandbox/simulation_runner.hpp"
 #include "hierarch/sandbox/simulation_world.hpp"
 
@@ -61,7 +62,10 @@ void bindWorld(py::module_& m) {
            py::arg("state"), "writes q and v into the state (sized nq, nv)")
       .def(
           "set_torques",
-          [](World& w, const Eigen::Ref<const VectorX>& tau) {
+          [](World& w, py::handle tau_argument) {
+            // Not Eigen::Ref nor array_t: their casters allocate at every call.
+            py::object converted;
+            const Eigen::Map<const VectorX> tau = vectorArgument(tau_argument, converted);
             requireSize("tau", tau.size(), w.model.numActuated(), "model.num_actuated");
             w.torques = tau;
             w.world.setTorques(w.torques);
@@ -78,6 +82,38 @@ void bindWorld(py::module_& m) {
             return homogeneous(w.world.linkPose(link));
           },
           py::arg("frame"), "4 x 4 world pose of a URDF link, from Bullet");
+}
+
+void bindOracle(py::module_& m) {
+  using sandbox::BulletDynamicsOracle;
+  auto checkQ = [](const Model& model, const VectorX& q) { requireSize("q", q.size(), model.nq, "model.nq"); };
+  auto checkV = [](const Model& model, const VectorX& v, const char* what) {
+    requireSize(what, v.size(), model.nv, "model.nv");
+  };
+  struct Oracle {
+    Oracle(const Model& m, const std::string& urdf) : model(m), oracle(m, urdf) {}
+    const Model& model;
+    BulletDynamicsOracle oracle;
+  };
+  py::class_<Oracle>(m, "DynamicsOracle",
+                     "Bullet's articulated-body algorithm on the same URDF: an independent check of the SDK's dynamics")
+      .def(py::init<const Model&, const std::string&>(), py::arg("model"), py::arg("urdf"), py::keep_alive<1, 2>())
+      .def(
+          "mass_matrix",
+          [checkQ](Oracle& o, const VectorX& q) {
+            checkQ(o.model, q);
+            return o.oracle.massMatrix(q);
+          },
+          py::arg("q"))
+      .def(
+          "forward_dynamics",
+          [checkQ, checkV](Oracle& o, const VectorX& q, const VectorX& v, const VectorX& tau, bool gravity) {
+            checkQ(o.model, q);
+            checkV(o.model, v, "v");
+            checkV(o.model, tau, "tau");
+            return o.oracle.forwardDynamics(q, v, tau, gravity);
+          },
+          py::arg("q"), py::arg("v"), py::arg("tau"), py::arg("gravity") = true);
 }
 
 void bindRun(py::module_& m) {
@@ -106,5 +142,6 @@ PYBIND11_MODULE(_sandbox, m) {
   m.doc() = "Hierarch's Bullet sandbox (see hierarch.sandbox)";
   pybind11::module_::import("hierarch._hierarch");  // Model, RobotState
   hierarch::python::bindWorld(m);
+  hierarch::python::bindOracle(m);
   hierarch::python::bindRun(m);
 }

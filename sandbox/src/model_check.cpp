@@ -101,6 +101,7 @@ std::map<std::string, std::pair<double, double>> ModelCheckReport::table() const
 ModelCheckReport runModelCheck(const std::string& urdf_path, const ModelCheckOptions& options) {
   UrdfModelOptions model_options;
   model_options.base = options.base;
+  model_options.mimic_joints = options.mimic_joints;
   const Model model = buildModelFromUrdfFile(urdf_path, model_options);
   Data data(model);
   BulletDynamicsOracle oracle(model, urdf_path);

@@ -13,6 +13,8 @@ namespace {
 
 void expectModelPasses(const std::string& path, int samples) {
   sandbox::ModelCheckOptions options;
+  // JVRC-1's fingers are <mimic> joints: both sides take them as independent joints.
+  options.mimic_joints = UrdfModelOptions::MimicJoints::Independent;
   options.samples = samples;
   options.seed = 2026;
   const sandbox::ModelCheckReport report = sandbox::runModelCheck(path, options);

@@ -17,6 +17,14 @@ VectorX randomVector(int n, double amplitude, std::mt19937& rng) {
   return x;
 }
 
+/// JVRC-1's fingers are <mimic> joints, refused by default: the identities
+/// hold for them as independent joints.
+UrdfModelOptions independentMimicJoints() {
+  UrdfModelOptions options;
+  options.mimic_joints = UrdfModelOptions::MimicJoints::Independent;
+  return options;
+}
+
 /// Models by short name: the test robot, the project's models and, when
 /// present, the public ones.
 std::string modelPath(const std::string& name) {
@@ -28,7 +36,7 @@ std::string modelPath(const std::string& name) {
 
 class DynamicsIdentities : public ::testing::TestWithParam<std::string> {
  protected:
-  void SetUp() override { model_ = buildModelFromUrdfFile(modelPath(GetParam())); }
+  void SetUp() override { model_ = buildModelFromUrdfFile(modelPath(GetParam()), independentMimicJoints()); }
   Model model_;
 };
 
@@ -141,7 +149,7 @@ std::vector<std::string> allModels() {
 std::vector<std::string> floatingModels() {
   std::vector<std::string> names{"humanoid32"};
   for (const test::ModelFile& m : test::sharedModels())
-    if (buildModelFromUrdfFile(m.path).base == BaseType::Floating) names.push_back(m.name);
+    if (buildModelFromUrdfFile(m.path, independentMimicJoints()).base == BaseType::Floating) names.push_back(m.name);
   return names;
 }
 

@@ -236,6 +236,29 @@ class TreeBuilder {
   int depth_ = 0;
 };
 
+/// The <mimic> joints of the file, refused unless the options make them
+/// independent joints: "joint 'a' mimics 'b' (multiplier 2, offset 0)".
+void checkMimicJoints(const urdf::ModelInterface& urdf, const std::string& source,
+                      UrdfModelOptions::MimicJoints policy) {
+  if (policy == UrdfModelOptions::MimicJoints::Independent) return;
+  std::string list;
+  int count = 0;
+  for (const auto& [name, joint] : urdf.joints_) {
+    if (!joint || !joint->mimic) continue;
+    std::ostringstream s;
+    s << "'" << name << "' mimics '" << joint->mimic->joint_name << "' (multiplier " << joint->mimic->multiplier
+      << ", offset " << joint->mimic->offset << ")";
+    list += (list.empty() ? "" : ", ") + s.str();
+    ++count;
+  }
+  if (count == 0) return;
+  throw ModelError(source + ": " + std::to_string(count) + " mimic joint" + (count > 1 ? "s" : "") + " (" + list +
+                   "): coupled joints are not supported, and as independent joints they would get their own "
+                   "velocity and torque; remove the <mimic> elements, or load the model with mimic joints as "
+                   "independent actuated joints (UrdfModelOptions::MimicJoints::Independent; in a controller "
+                   "configuration `robot: {mimic_joints: independent}`)");
+}
+
 }  // namespace
 
 Model buildModelFromUrdfString(const std::string& xml, const UrdfModelOptions& options,
@@ -261,6 +284,7 @@ Model buildModelFromUrdfString(const std::string& xml, const UrdfModelOptions& o
   } releaser{*urdf};
   const urdf::LinkConstSharedPtr root = urdf->getRoot();
   if (!root) throw ModelError(source_name + ": URDF has no root link");
+  checkMimicJoints(*urdf, source_name, options.mimic_joints);
 
   Model model;
   model.name = urdf->getName();

@@ -8,6 +8,7 @@
 
 #include "hierarch/config/closest_name.hpp"
 #include "hierarch/model.hpp"
+#include "hierarch/problem/declared_frames.hpp"
 #include "hierarch/problem/robot_state_reader.hpp"
 #include "hierarch/problem/stack_config.hpp"
 
@@ -27,6 +28,13 @@ UrdfModelOptions::Base parseBase(const ConfigNode& robot) {
   if (base == "fixed") return UrdfModelOptions::Base::Fixed;
   if (base == "floating") return UrdfModelOptions::Base::Floating;
   robot.failAt("base", "expected 'fixed', 'floating' or 'auto', got '" + base + "'");
+}
+
+UrdfModelOptions::MimicJoints parseMimicJoints(const ConfigNode& robot) {
+  const std::string policy = robot.get<std::string>("mimic_joints", "reject");
+  if (policy == "reject") return UrdfModelOptions::MimicJoints::Reject;
+  if (policy == "independent") return UrdfModelOptions::MimicJoints::Independent;
+  robot.failAt("mimic_joints", "expected 'reject' or 'independent', got '" + policy + "'");
 }
 
 }  // namespace
@@ -59,6 +67,7 @@ std::unique_ptr<Controller> Controller::fromConfig(const ConfigNode& config, con
   if (urdf.is_relative()) urdf = std::filesystem::path(config.directory()) / urdf;
   UrdfModelOptions model_options;
   model_options.base = parseBase(robot);
+  model_options.mimic_joints = parseMimicJoints(robot);
   Model model;
   try {
     model = buildModelFromUrdfFile(urdf.string(), model_options);
@@ -71,6 +80,7 @@ std::unique_ptr<Controller> Controller::fromConfig(const ConfigNode& config, con
     model.gravity = g;
   }
   robot.checkNoUnknownKeys();
+  addDeclaredFrames(model, config);  // before the tasks and constraints look frames up
   const double dt = config.get<double>("control_period", 0.001);
   if (!(dt > 0.0)) config.failAt("control_period", "must be positive");
 

@@ -13,6 +13,9 @@ namespace hierarch::sandbox {
 
 struct ModelCheckOptions {
   UrdfModelOptions::Base base = UrdfModelOptions::Base::Auto;
+  /// <mimic> joints: refused by default; Independent checks them as the
+  /// independent joints Bullet's importer makes of them too.
+  UrdfModelOptions::MimicJoints mimic_joints = UrdfModelOptions::MimicJoints::Reject;
   int samples = 100;
   unsigned seed = 1;
   double oracle_tolerance = 1e-8;  ///< Against Bullet, normwise relative.

@@ -46,7 +46,7 @@ struct Body {
 
 enum class FrameKind { Body, FixedLink };
 
-/// An operational frame: one per URDF link.
+/// An operational frame: one per URDF link, plus those addFrame adds (add_frame.hpp).
 struct Frame {
   std::string name;
   int body = 0;             ///< Body the frame is attached to.

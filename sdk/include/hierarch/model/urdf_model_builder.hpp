@@ -23,11 +23,20 @@ struct UrdfModelOptions {
   /// are those of the merged model. Every name must be a fixed joint of the
   /// URDF (ModelError otherwise).
   std::vector<std::string> sensor_joints;
+  /// URDF <mimic> joints (a joint driven by another, q = multiplier q_other +
+  /// offset, e.g. the fingers of a gripper). The model has no coupled joints,
+  /// so by default (Reject) such a file is refused with a ModelError naming
+  /// every mimic joint and the joint it follows; Independent makes each an
+  /// independent actuated joint with its own q, v and torque (as Bullet's
+  /// URDF importer does), which the application must then drive itself.
+  enum class MimicJoints { Reject, Independent };
+  MimicJoints mimic_joints = MimicJoints::Reject;
 };
 
 /// Throws ModelError naming the file and the link or joint at fault when the
 /// file is missing or malformed, an inertia is not physical, or a joint type
-/// is not supported (floating and planar joints inside the tree), a name
+/// is not supported (floating and planar joints inside the tree), the file
+/// has <mimic> joints (unless options.mimic_joints is Independent), a name
 /// in options.sensor_joints is not a fixed joint, the links form a loop (or a
 /// link is its own parent), or the tree is deeper than kMaxTreeDepth.
 /// A directory or unreadable path is a ModelError too.
