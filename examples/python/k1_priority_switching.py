@@ -10,7 +10,9 @@ from hierarch import sandbox
 PHASES = [("2>1>3", [["elbow"], ["end_effector"], ["posture"]]), ("1>2>3", [["end_effector"], ["elbow"], ["posture"]]),
           ("1>3>2", [["end_effector"], ["posture"], ["elbow"]]), ("3>1>2", [["posture"], ["end_effector"], ["elbow"]])]
 scenarios = pathlib.Path(__file__).resolve().parents[2] / "sandbox" / "scenarios"
-phase = argparse.ArgumentParser().add_argument("--phase", type=float, default=8.0).parse_args().phase
+arguments = argparse.ArgumentParser()
+arguments.add_argument("--phase", type=float, default=8.0, help="seconds per hierarchy (K1: 8)")
+phase = arguments.parse_args().phase
 config = hierarch.load_yaml(str(scenarios / "k1_controller.yaml"))
 config["robot"]["gravity"] = [0.0, 0.0, 0.0]                       # K1 runs without gravity
 controller = hierarch.Controller.from_dict(config, base_dir=str(scenarios))

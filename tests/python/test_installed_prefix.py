@@ -13,8 +13,9 @@ SCRIPT = """
 import hierarch, json, numpy
 c = hierarch.Controller.from_file(%r)
 cmd = c.update(c.initial_state, 0.0)
-print(json.dumps({"module": hierarch._hierarch.__file__, "status": cmd.status,
-                  "ghc": hierarch.registry().provider_of("solver", "ghc"), "tau_finite": bool(numpy.isfinite(cmd.tau).all())}))
+libraries = sorted({line.split()[-1] for line in open("/proc/self/maps") if "libhierarch.so" in line})
+print(json.dumps({"module": hierarch._hierarch.__file__, "status": cmd.status, "libraries": libraries,
+                  "search_path": hierarch.Registry.search_path(), "tau_finite": bool(numpy.isfinite(cmd.tau).all())}))
 """
 
 
@@ -31,5 +32,10 @@ def test_import_from_the_installed_prefix():
     result = json.loads(run.stdout)
     prefix = os.path.realpath(prefix)
     assert os.path.realpath(result["module"]).startswith(os.path.join(prefix, "lib", "python"))
-    assert os.path.realpath(result["ghc"]) == os.path.join(prefix, "lib", "hierarch", "plugins", "hierarch-plugin-solver-ghc.so")
+    assert result["libraries"], "no libhierarch.so mapped"
+    for library in result["libraries"]:  # the installed SDK, not the build tree's
+        assert os.path.realpath(library).startswith(os.path.join(prefix, "lib", "libhierarch.so")), library
+    plugins = os.path.join(prefix, "lib", "hierarch", "plugins")
+    assert os.path.realpath(result["search_path"][0]) == plugins
+    assert os.path.isfile(os.path.join(plugins, "hierarch-plugin-solver-ghc.so"))
     assert result["status"] == "optimal" and result["tau_finite"]

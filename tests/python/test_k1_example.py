@@ -1,12 +1,13 @@
-"""examples/python/k1_priority_switching.py, shortened to 2 s phases: in each phase the task on top
-has the smallest error, and no step fails."""
+"""examples/python/k1_priority_switching.py, shortened to 2 s phases: each switch moves the errors the
+way the hierarchy says (docs/python.md gives the full 8 s run beside `hierarch sandbox run`), and no
+step fails."""
 import os
 import subprocess
 import sys
 
 from conftest import SOURCE_DIR, requires_sandbox
 
-TOP = {"2>1>3": "elbow", "1>2>3": "end_effector", "1>3>2": "end_effector", "3>1>2": "posture"}
+PHASES = ["2>1>3", "1>2>3", "1>3>2", "3>1>2"]
 
 
 def test_the_example_switches_priorities():
@@ -19,11 +20,13 @@ def test_the_example_switches_priorities():
     header = lines[0].split()
     assert header == ["phase", "end_effector", "elbow", "posture"]
     rows = {line.split()[0]: dict(zip(header[1:], map(float, line.split()[1:]))) for line in lines[1:5]}
-    assert list(rows) == list(TOP)
-    for phase, top in TOP.items():
-        errors = rows[phase]
-        assert errors[top] == min(errors.values()), (phase, errors)
-    assert rows["2>1>3"]["elbow"] < 1e-3 and rows["3>1>2"]["posture"] < 1e-3
-    # The end effector on top stops at the obstacle plane: 0.22 m from its target behind it.
-    assert abs(rows["1>3>2"]["end_effector"] - 0.22) < 0.01
+    assert list(rows) == PHASES
+    # Elbow on top: it converges (0.0065 m after 2 s; 3.6e-5 after the scenario's 8 s).
+    assert rows["2>1>3"]["elbow"] < 0.01 and rows["2>1>3"]["elbow"] == min(rows["2>1>3"].values())
+    # End effector on top: it stops at the obstacle plane, 0.22 m from its target behind it.
+    for phase in ("1>2>3", "1>3>2"):
+        assert abs(rows[phase]["end_effector"] - 0.22) < 0.005, (phase, rows[phase])
+    # The elbow demoted below the posture loses; the posture put on top gains.
+    assert rows["1>3>2"]["elbow"] > 3 * rows["1>2>3"]["elbow"]
+    assert rows["3>1>2"]["posture"] < 0.2 * rows["1>3>2"]["posture"]
     assert lines[-1] == "failed steps: 0"
