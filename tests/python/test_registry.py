@@ -1,5 +1,4 @@
 """The plugin registry from Python: the same search path and plugins as the C++ side."""
-import os
 import pathlib
 
 import pytest
@@ -15,8 +14,9 @@ def test_plugins_load_from_the_search_path_beside_libhierarch():
     assert registry.provider_of("qp", "active-set") == "built-in"
     assert registry.provider_of("solver", "ghc") == "hierarch-plugin-solver-ghc.so"
     # <directory of libhierarch.so>/hierarch/plugins: the build tree's lib/ here.
-    beside_library = pathlib.Path(hierarch.Registry.search_path()[0])
-    assert beside_library.parts[-3:] == ("lib", "hierarch", "plugins")
+    library = next(line.split()[-1] for line in open("/proc/self/maps") if "libhierarch.so" in line)
+    beside_library = pathlib.Path(library).parent / "hierarch" / "plugins"
+    assert str(beside_library) in hierarch.Registry.search_path()
     assert (beside_library / "hierarch-plugin-solver-ghc.so").is_file()
     assert registry.load_errors == []
 
