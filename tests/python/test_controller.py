@@ -79,12 +79,8 @@ def test_priority_switch_changes_levels_and_ramps_the_alphas():
     dt = controller.control_period
     alphas = {}
     for k in range(1, 1201):
-        command = controller.update(state, k * dt) if k in (501, 1200) else None
-        if command is None:
-            controller.update(state, k * dt)
-        else:
-            alphas[k] = controller.priority("elbow", "end_effector")
-            assert command.solved
+        assert controller.update(state, k * dt).solved
+        alphas[k] = controller.priority("elbow", "end_effector")
     assert alphas[501] == pytest.approx(0.5, abs=1e-9)  # the cosine ramp's midpoint
     assert alphas[1200] == 1.0
     assert controller.last_priority_change("elbow") == pytest.approx(1.001)
