@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   gnuplot-nox
   nodejs npm chromium
+  pybind11-dev python3-dev python3-numpy python3-pytest
 )
 
 missing=()
