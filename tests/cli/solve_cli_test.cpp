@@ -38,6 +38,25 @@ TEST(SolveCli, StateFileAndQpOverride) {
   }
 }
 
+// An infeasible instant: exit 1, the message and "cause" name the constraint
+// row; under every QP solver the default fallback solves it relaxed.
+TEST(SolveCli, InfeasibleInstantNamesItsCauseAndIsSolvedRelaxed) {
+  const std::string config = std::string(HIERARCH_CONFIGS_DIR) + "/kuka_lwr4_infeasible.yaml";
+  for (const char* solver : {"hqp", "weighted", "ghc"}) {
+    const CliRun run = runCli("solve " + config + " --json --solver " + solver);
+    EXPECT_EQ(run.exit_code, 1) << solver << "\n" << run.output;
+    EXPECT_NE(run.output.find("\"status\": \"relaxed\""), std::string::npos) << solver << "\n" << run.output;
+    const std::size_t cause = run.output.find("\"cause\": {");
+    ASSERT_NE(cause, std::string::npos) << solver << "\n" << run.output;
+    EXPECT_NE(run.output.find("\"constraint\": \"velocities\"", cause), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("\"type\": \"joint-velocity-limits\"", cause), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("\"side\": \"lower\"", cause), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("infeasible: constraint 'velocities' (type 'joint-velocity-limits') joint 'lwr_joint_"),
+              std::string::npos)
+        << solver << "\n" << run.output;
+  }
+}
+
 TEST(SolveCli, UnknownSolverIsBlamedOnTheCommandLine) {
   const CliRun run = runCli("solve " + kKuka + " --solver wieghted");
   EXPECT_EQ(run.exit_code, 2);

@@ -166,7 +166,7 @@ TEST(StackConfig, TasksSharingALevelAreOneLeastSquaresBlockUnderGhcAsUnderHqp) {
 TEST(StackConfig, EveryShippedConfigurationRunsUnderEverySolver) {
   const std::filesystem::path root = std::filesystem::path(test::projectModel("kuka_lwr4")).parent_path().parent_path();
   std::vector<std::string> files;
-  for (const char* dir : {"configs", "scenarios", "scenarios/icub"})
+  for (const char* dir : {"configs", "scenarios", "scenarios/icub", "scenarios/iiwa14"})
     for (const auto& entry : std::filesystem::directory_iterator(root / dir)) {
       const std::string name = entry.path().filename().string();
       if (entry.path().extension() == ".yaml" && (std::string(dir) == "configs" || name.find("controller") != std::string::npos))
@@ -175,7 +175,8 @@ TEST(StackConfig, EveryShippedConfigurationRunsUnderEverySolver) {
   ASSERT_GE(files.size(), 20u);
   int runs = 0;
   for (const std::string& f : files) {
-    if (f.find("/icub/") != std::string::npos && !test::sharedModelsPresent()) continue;
+    if ((f.find("/icub/") != std::string::npos || f.find("/iiwa14/") != std::string::npos) && !test::sharedModelsPresent())
+      continue;
     for (const char* solver : {"weighted", "hqp", "ghc", "ghc-quasistatic", "tsid"}) {
       std::unique_ptr<Controller> c;
       try {
@@ -185,8 +186,15 @@ TEST(StackConfig, EveryShippedConfigurationRunsUnderEverySolver) {
         continue;
       }
       const Command& cmd = c->update(c->initialState(), 0.0);
-      EXPECT_TRUE(isSolved(cmd.status)) << f << " --solver " << solver << ": " << toString(cmd.status) << ": "
-                                        << cmd.message;
+      // kuka_lwr4_infeasible.yaml is infeasible on purpose: every solver that
+      // enforces its rows must name the cause and solve it relaxed.
+      const bool infeasible = f.find("_infeasible.yaml") != std::string::npos;
+      if (infeasible && cmd.status != SolveStatus::LimitViolated) {
+        EXPECT_EQ(cmd.status, SolveStatus::Relaxed) << f << " --solver " << solver << ": " << cmd.message;
+      } else {
+        EXPECT_TRUE(isSolved(cmd.status)) << f << " --solver " << solver << ": " << toString(cmd.status) << ": "
+                                          << cmd.message;
+      }
       ++runs;
     }
   }

@@ -17,7 +17,7 @@ tasks:
     type: cartesian
     frame: iiwa_link_ee
     mode: position
-    target: [0.3, 0.0, 0.55]     # the lemniscate's centre; the trajectory event drives it
+    target: [0.2, 0.0, 0.55]     # the lemniscate's centre; the trajectory event drives it
     kp: 100
     kd: 20
   - name: posture

@@ -1,6 +1,7 @@
 # Scenario K5 — joint limits that stay feasible (issue 14): the iiwa14's end
 # effector on a lemniscate (period 4 s) whose near lobe lies closer to the
-# shoulder than the elbow can fold (iiwa_joint_4 would pass -2.09 rad), under
+# shoulder than the elbow can fold (without joint limits in the controller
+# iiwa_joint_4 reaches -2.49 rad against its -2.09 rad limit), under
 # hard joint position limits (margin 0.05 rad). With the viable bounds (the
 # default) every step is solved as posed and the elbow stops at its margin;
 # with `formulation: one-period` (the GHC paper's bound) the joint reaches its
@@ -14,4 +15,4 @@ gravity: true
 ee_frame: iiwa_link_ee
 timeline:
   - at: 0
-    trajectory: {task: end_effector, type: lemniscate, center: [0.3, 0.0, 0.55], amplitude: [0.25, 0, 0.2], period: 4.0}
+    trajectory: {task: end_effector, type: lemniscate, center: [0.2, 0.0, 0.55], amplitude: [0.3, 0, 0.1], period: 4.0}
