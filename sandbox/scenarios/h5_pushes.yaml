@@ -2,7 +2,9 @@
 # H2(a) controller, h2a_controller.yaml: tsid force distribution; also
 # --solver hqp | weighted | ghc) under a seeded random sequence of horizontal
 # pushes at the chest, one every 2 s, each 0.1 s long, its size uniform in
-# [0.5, 8] N s and its direction uniform, for 10 simulated minutes. Each push
+# [0.5, 8] N s and its direction uniform, the sizes in increasing order (so
+# that a fall, which ends the useful part of a run, comes as late as it can),
+# for 10 simulated minutes. Each push
 # is judged over the 2 s after it (no fall, no step not solved as posed, no
 # foot slip over 1 cm); metrics.json reports the largest impulse survived per
 # direction (docs/results.md, H5). The test runs the first pushes only.
@@ -20,5 +22,5 @@ com_task: com
 pushes:
   frame: chest_link
   duration: 0.1
-  random: {start: 1.0, every: 2.0, impulse: [0.5, 8.0], seed: 1}
+  random: {start: 1.0, every: 2.0, impulse: [0.5, 8.0], seed: 1, order: increasing}
   judge: {window: 2.0, max_slip: 0.01, fall_height: 0.8}

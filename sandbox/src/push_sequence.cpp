@@ -37,6 +37,9 @@ void readRandom(const ConfigNode& node, double end, std::vector<Push>& out) {
   if (!(size[0] >= 0.0 && size[1] >= size[0]) || !size.allFinite())
     r.failAt("impulse", "expected [min, max] with 0 <= min <= max (N s)");
   const int seed = r.boundedInt("seed", 1, 0, 1 << 30);
+  const std::string order = r.get<std::string>("order", "random");
+  if (order != "random" && order != "increasing")
+    r.failAt("order", "expected 'random' (sizes in draw order) or 'increasing' (the same draws, smallest first)");
   r.checkNoUnknownKeys();
   if (start > end) return;
   const double count = std::floor((end - start) / every) + 1;
@@ -44,11 +47,14 @@ void readRandom(const ConfigNode& node, double end, std::vector<Push>& out) {
   std::mt19937 rng(static_cast<unsigned>(seed));
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const double pi = std::acos(-1.0);
+  std::vector<double> angles, sizes;
   for (int k = 0; k < static_cast<int>(count); ++k) {
-    const double angle = 2.0 * pi * unit(rng);
-    const double magnitude = size[0] + (size[1] - size[0]) * unit(rng);
-    out.push_back({start + k * every, magnitude * Vector3(std::cos(angle), std::sin(angle), 0.0)});
+    angles.push_back(2.0 * pi * unit(rng));
+    sizes.push_back(size[0] + (size[1] - size[0]) * unit(rng));
   }
+  if (order == "increasing") std::sort(sizes.begin(), sizes.end());
+  for (int k = 0; k < static_cast<int>(count); ++k)
+    out.push_back({start + k * every, sizes[k] * Vector3(std::cos(angles[k]), std::sin(angles[k]), 0.0)});
 }
 
 }  // namespace

@@ -10,7 +10,9 @@
 //     frame: chest_link
 //     duration: 0.1                      # s
 //     list: [{at: 1.0, impulse: [3, 0, 0]}]   # N s
-//     random: {start: 2, every: 2, impulse: [1, 6], seed: 1}   # size uniform in [min, max] N s, direction uniform
+//     random: {start: 2, every: 2, impulse: [1, 6], seed: 1, order: random}
+//             # size uniform in [min, max] N s, direction uniform; order
+//             # `increasing`: the same draws, smallest first (a staircase)
 //     judge: {window: 2.0, max_slip: 0.01, fall_height: 0.8}  # base below 0.8 x its initial height: a fall
 #include <string>
 #include <vector>

@@ -1,0 +1,95 @@
+// Pushes (issue 14): the `pushes:` section's parsing, the force applied to
+// Bullet (its integral over a push is the impulse), the judgement of each
+// push, and the first pushes of scenario H5 survived by the balancing
+// controller (the full 10-minute run is a documented command: docs/results.md, H5).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "hierarch/sandbox/log_table.hpp"
+#include "hierarch/sandbox/push_sequence.hpp"
+#include "hierarch/sandbox/scenario.hpp"
+#include "hierarch/sandbox/simulation_log.hpp"
+#include "support/config_error_message.hpp"
+#include "support/scenario_run.hpp"
+
+namespace hierarch::sandbox {
+namespace {
+
+PushSequence parse(const std::string& yaml, double end = 100.0) {
+  return parsePushSequence(ConfigNode::loadString(yaml, "pushes.yaml"), end);
+}
+
+TEST(PushSequence, ListAndIncreasingRandomSequence) {
+  const PushSequence s = parse(
+      "frame: chest_link\nduration: 0.2\nlist: [{at: 0.5, impulse: [1, 2, 0]}]\n"
+      "random: {start: 1, every: 2, impulse: [1, 3], seed: 4, order: increasing}\n",
+      9.0);
+  ASSERT_EQ(s.pushes.size(), 6u);  // 0.5, then 1, 3, 5, 7, 9
+  EXPECT_DOUBLE_EQ(s.pushes[0].at, 0.5);
+  EXPECT_DOUBLE_EQ(s.pushes[0].impulse.y(), 2.0);
+  double previous = 0.0;
+  for (std::size_t k = 1; k < s.pushes.size(); ++k) {
+    const double size = s.pushes[k].impulse.norm();
+    EXPECT_GE(size, 1.0);
+    EXPECT_LE(size, 3.0);
+    EXPECT_GE(size, previous);  // increasing
+    EXPECT_DOUBLE_EQ(s.pushes[k].impulse.z(), 0.0);  // horizontal
+    previous = size;
+  }
+  // The same seed draws the same sequence; another seed another one.
+  const PushSequence again = parse("frame: chest_link\nrandom: {impulse: [1, 3], seed: 4, order: increasing}\n", 9.0);
+  const PushSequence other = parse("frame: chest_link\nrandom: {impulse: [1, 3], seed: 5, order: increasing}\n", 9.0);
+  EXPECT_EQ(again.pushes[2].impulse, s.pushes[3].impulse);
+  EXPECT_NE(other.pushes[2].impulse, s.pushes[3].impulse);
+}
+
+TEST(PushSequence, ErrorsNameFileLineAndKey) {
+  std::string m = test::configError([] { parse("frame: chest_link\nrandom: {impulse: [3, 1]}\n"); });
+  EXPECT_NE(m.find("pushes.yaml:2"), std::string::npos) << m;
+  EXPECT_NE(m.find("0 <= min <= max"), std::string::npos) << m;
+  m = test::configError([] { parse("frame: chest_link\nrandom: {impulse: [1, 2], order: biggest}\n"); });
+  EXPECT_NE(m.find("'increasing'"), std::string::npos) << m;
+  m = test::configError([] { parse("frame: chest_link\nrandom: {impulse: [1, 2], every: 1.0e-9}\n", 1e3); });
+  EXPECT_NE(m.find("more than 100000 pushes"), std::string::npos) << m;
+  m = test::configError([] { parse("frame: chest_link\nlist: [{at: 1, impulse: [1, 2]}]\n"); });
+  EXPECT_NE(m.find("impulse"), std::string::npos) << m;
+  m = test::configError([] { parse("frame: chest_link\njudge: {fall_height: 1.5}\n"); });
+  EXPECT_NE(m.find("below 1"), std::string::npos) << m;
+}
+
+// The first four pushes of H5 (the smallest of the staircase): survived under tsid, each applied as impulse / duration for
+// its duration, its outcome in events.csv.
+TEST(PushScenario, H5FirstPushesAreSurvivedAndAppliedAsTheirImpulse) {
+  const RunResult r = test::runShippedScenario("h5_pushes", 8.0);
+  const RunMetrics& m = r.metrics;
+  ASSERT_TRUE(m.has_pushes);
+  EXPECT_EQ(m.pushes_judged, 4);
+  EXPECT_EQ(m.pushes_survived, 4);
+  EXPECT_EQ(r.failed_steps, 0) << r.first_failure;
+  EXPECT_FALSE(m.fell);
+  ASSERT_EQ(m.push_largest_survived.size(), 8u);
+  int events = 0;
+  for (const EventRecord& e : r.events) events += e.text.rfind("push ", 0) == 0 && e.text.find("survived") != std::string::npos;
+  EXPECT_EQ(events, 4);
+  // The logged force, integrated over each push, is its impulse.
+  const Scenario scenario = loadScenario(std::string(HIERARCH_SCENARIOS_DIR) + "/h5_pushes.yaml");
+  const LogTable log = LogTable::read(r.log_csv);
+  const int time = log.column("time"), fx = log.column("push_fx"), fy = log.column("push_fy");
+  ASSERT_GE(fx, 0);
+  for (int k = 0; k < 4; ++k) {
+    const Push& p = scenario.pushes.pushes[static_cast<std::size_t>(k)];
+    Vector3 integral = Vector3::Zero();
+    for (int row = 0; row < log.numRows(); ++row) {
+      const double t = log.at(row, time);
+      if (t >= p.at - 1e-9 && t < p.at + 0.2) integral += 0.001 * Vector3(log.at(row, fx), log.at(row, fy), 0.0);
+    }
+    EXPECT_LT((integral - p.impulse).norm(), 0.011 * p.impulse.norm()) << "push " << k + 1;  // one period of 100
+  }
+  double largest = 0.0;
+  for (const double x : m.push_largest_survived) largest = std::max(largest, x);
+  EXPECT_NEAR(largest, scenario.pushes.pushes[3].impulse.norm(), 1e-12);  // the staircase's fourth step
+}
+
+}  // namespace
+}  // namespace hierarch::sandbox
