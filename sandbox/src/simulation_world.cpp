@@ -108,7 +108,8 @@ void SimulationWorld::addRobotCollider(const RobotColliderSpec& spec) {
 int SimulationWorld::robotContactLink(const std::string& frame) const {
   int link = robotLink(frame);
   const btMultiBody& mb = *robot_.multibody;
-  while (link >= 0 && mb.getLink(link).m_collider == nullptr) link = mb.getParent(link);
+  while (link >= 0 && (mb.getLink(link).m_collider == nullptr || mb.getLink(link).m_collider->getUserIndex() == kAnchorTag))
+    link = mb.getParent(link);
   return link;
 }
 
@@ -142,6 +143,18 @@ void SimulationWorld::addJointEndStops() {
     const double lo = model_.lower_position[b.idx_q], hi = model_.upper_position[b.idx_q];
     const auto link = robot_.joint_links.find(b.joint_name);
     if (!std::isfinite(lo) || !std::isfinite(hi) || link == robot_.joint_links.end()) continue;
+    // Bullet solves a link's constraints in the simulation island of its
+    // collider: a link without one (mesh-only URDF collisions) gets an empty
+    // anchor that collides with nothing, or its end stop would be ignored.
+    btMultibodyLink& bullet_link = robot_.multibody->getLink(link->second);
+    if (bullet_link.m_collider == nullptr) {
+      auto anchor = std::make_unique<btMultiBodyLinkCollider>(robot_.multibody.get(), link->second);
+      anchor->setCollisionShape(&anchor_shape_);
+      anchor->setUserIndex(kAnchorTag);
+      world_->addCollisionObject(anchor.get(), 0, 0);
+      bullet_link.m_collider = anchor.get();
+      anchors_.push_back(std::move(anchor));
+    }
     end_stops_.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(robot_.multibody.get(), link->second, lo, hi));
     world_->addMultiBodyConstraint(end_stops_.back().get());
   }
@@ -149,6 +162,7 @@ void SimulationWorld::addJointEndStops() {
 
 SimulationWorld::~SimulationWorld() {
   for (auto& c : end_stops_) world_->removeMultiBodyConstraint(c.get());
+  for (auto& a : anchors_) world_->removeCollisionObject(a.get());
   for (Object& o : objects_)
     if (o.body) world_->removeCollisionObject(o.body.get());
   objects_.clear();  // spring tables remove themselves

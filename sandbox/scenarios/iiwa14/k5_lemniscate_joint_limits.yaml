@@ -1,7 +1,8 @@
 # Scenario K5 — joint limits that stay feasible (issue 14): the iiwa14's end
 # effector on a lemniscate (period 4 s) whose near lobe lies closer to the
 # shoulder than the elbow can fold (without joint limits in the controller
-# iiwa_joint_4 reaches -2.49 rad against its -2.09 rad limit), under
+# iiwa_joint_4 is driven into its end stop at -2.09 rad, 0.67 mrad past it;
+# without the end stop it reaches -2.49 rad), under
 # hard joint position limits (margin 0.05 rad). With the viable bounds (the
 # default) every step is solved as posed and the elbow stops at its margin;
 # with `formulation: one-period` (the GHC paper's bound) the joint reaches its

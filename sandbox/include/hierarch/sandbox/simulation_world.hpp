@@ -7,6 +7,7 @@
 // Bullet and Hierarch's conventions are BulletStateMapping's. step() and the
 // queries do not allocate.
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
@@ -174,6 +175,10 @@ class SimulationWorld {
   BulletLinkColliders colliders_;
   std::vector<Object> objects_;
   std::vector<std::unique_ptr<btMultiBodyConstraint>> end_stops_;
+  /// Empty colliders of the end-stopped links that have none (addJointEndStops).
+  static constexpr int kAnchorTag = 0x454e44;
+  btCompoundShape anchor_shape_;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> anchors_;
   static constexpr int kNoLink = -3;
   int external_link_ = kNoLink;
   Vector3 external_force_ = Vector3::Zero(), external_point_ = Vector3::Zero();
