@@ -14,8 +14,13 @@ packages=(
   pybind11-dev python3-dev python3-numpy python3-pytest
 )
 
+# Packages that only provide a command: a command already on the PATH will do
+# (e.g. a Node.js whose own package bundles npm, which Debian's npm conflicts with).
+declare -A provides=([nodejs]=node [npm]=npm [chromium]=chromium)
+
 missing=()
 for p in "${packages[@]}"; do
+  if [[ -n "${provides[$p]:-}" ]] && command -v "${provides[$p]}" > /dev/null 2>&1; then continue; fi
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
     missing+=("$p")
   fi
