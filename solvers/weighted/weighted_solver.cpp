@@ -61,7 +61,8 @@ class WeightedSolver final : public HierarchySolver {
     const QpStatus status = qp_->solve(problem_, result_);
     out.status = toSolveStatus(status);
     out.iterations = result_.iterations;
-    out.message = status == QpStatus::Optimal ? "" : toString(status);
+    // The backend's own message says what went wrong (it lives in result_).
+    out.message = status == QpStatus::Optimal ? "" : result_.message.empty() ? toString(status) : result_.message.c_str();
     out.x = result_.x;
   }
 
