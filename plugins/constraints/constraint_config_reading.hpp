@@ -2,6 +2,7 @@
 // Reading a constraint's YAML node: frames, contacts and per-joint limits,
 // so that every error names file:line, the constraint and the key.
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <string>
@@ -98,6 +99,14 @@ inline VectorX readJointLimits(const Model& model, const ConfigNode& config, con
   if (!(values.array() > 0.0).all()) config.failAt(key, "limits must be positive");
   out.segment(off, na) = values;
   return out;
+}
+
+/// Constraint::describeInequality for rows that bound one joint each, named
+/// in row order: "joint '<name>'" (the default text past the list).
+inline void describeJointRow(const Constraint& c, const std::vector<std::string>& joints, int row, char* text,
+                             std::size_t size) {
+  if (row < 0 || row >= static_cast<int>(joints.size())) return c.Constraint::describeInequality(row, text, size);
+  std::snprintf(text, size, "joint '%s'", joints[static_cast<std::size_t>(row)].c_str());
 }
 
 /// The name of the joint whose velocity coordinate is `v` (one-DoF joints).

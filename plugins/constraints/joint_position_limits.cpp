@@ -76,8 +76,7 @@ class JointPositionLimits final : public Constraint {
   }
 
   void describeInequality(int row, char* text, std::size_t size) const override {
-    if (row < 0 || row >= static_cast<int>(joint_names_.size())) return Constraint::describeInequality(row, text, size);
-    std::snprintf(text, size, "joint '%s'", joint_names_[static_cast<std::size_t>(row)].c_str());
+    describeJointRow(*this, joint_names_, row, text, size);
   }
 
  private:

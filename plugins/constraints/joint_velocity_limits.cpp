@@ -51,8 +51,7 @@ class JointVelocityLimits final : public Constraint {
   }
 
   void describeInequality(int row, char* text, std::size_t size) const override {
-    if (row < 0 || row >= static_cast<int>(joints_.size())) return Constraint::describeInequality(row, text, size);
-    std::snprintf(text, size, "joint '%s'", joints_[static_cast<std::size_t>(row)].c_str());
+    describeJointRow(*this, joints_, row, text, size);
   }
 
  private:

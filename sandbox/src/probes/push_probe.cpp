@@ -49,10 +49,10 @@ PushProbe::PushProbe(const Scenario& scenario, const Controller& controller, Sim
 
 void PushProbe::beforeUpdate(double t) {
   force_.setZero();
-  for (const Push& p : pushes_.pushes) {
-    if (p.at > t) break;
-    if (t < p.at + pushes_.duration) force_ += p.impulse / pushes_.duration;
-  }
+  // Sorted by time, all of one duration: those before first_active_ are over.
+  const std::vector<Push>& all = pushes_.pushes;
+  while (first_active_ < all.size() && t >= all[first_active_].at + pushes_.duration) ++first_active_;
+  for (std::size_t k = first_active_; k < all.size() && all[k].at <= t; ++k) force_ += all[k].impulse / pushes_.duration;
   if (force_.squaredNorm() > 0.0)
     world_.setExternalForce(link_, force_, world_.linkPose(link_).translation);
   else

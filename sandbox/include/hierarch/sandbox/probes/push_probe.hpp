@@ -50,6 +50,7 @@ class PushProbe : public Probe {
   std::vector<int> feet_;  ///< model frames
   int fx_col_, fy_col_, fz_col_;
   int next_ = 0;            ///< next push to open
+  std::size_t first_active_ = 0;  ///< first push not over (beforeUpdate)
   Vector3 force_ = Vector3::Zero();
   double base_height0_ = 0.0;
   bool floating_ = false, first_ = true;
