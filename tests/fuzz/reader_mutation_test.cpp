@@ -9,6 +9,8 @@
 // the mutant, and reproduces.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <cstdio>
 #include <functional>
 #include <fstream>
@@ -119,7 +121,10 @@ class Mutator {
 /// Runs `load` on each mutant; fails on anything but success or a project error.
 template <typename Load>
 void fuzz(const std::string& name, const std::string& original, bool xml, int mutants, Load&& load) {
-  Mutator mutator(kSeed + static_cast<unsigned>(std::hash<std::string>()(name) % 1000), xml);
+  // Seeded by the file's name, not its path: every checkout mutates alike
+  // (a path-dependent seed gave each clone of the project other mutants).
+  const std::string file_name = std::filesystem::path(name).filename().string();
+  Mutator mutator(kSeed + static_cast<unsigned>(std::hash<std::string>()(file_name) % 1000), xml);
   int loaded = 0, rejected = 0;
   for (int k = 0; k < mutants; ++k) {
     std::string what;
