@@ -14,3 +14,14 @@ set_target_properties(hierarch_ghc_bench PROPERTIES OUTPUT_NAME hierarch-ghc-ben
 target_link_libraries(hierarch_ghc_bench PRIVATE hierarch benchmark::benchmark benchmark::benchmark_main hierarch_warnings)
 target_compile_definitions(hierarch_ghc_bench PRIVATE HIERARCH_MODELS_DIR="${PROJECT_SOURCE_DIR}/sandbox/models")
 add_dependencies(hierarch_ghc_bench hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_ghc)
+# Controller replay: shipped scenarios recorded in the sandbox, replayed through
+# Controller::update alone (needs the sandbox, hence Bullet).
+if(HIERARCH_BUILD_SANDBOX)
+  add_executable(hierarch_replay_bench controller_replay_benchmarks.cpp)
+  set_target_properties(hierarch_replay_bench PROPERTIES OUTPUT_NAME hierarch-replay-bench)
+  target_link_libraries(hierarch_replay_bench PRIVATE hierarch_sandbox benchmark::benchmark benchmark::benchmark_main
+    hierarch_warnings)
+  target_compile_definitions(hierarch_replay_bench PRIVATE HIERARCH_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/sandbox/scenarios")
+  add_dependencies(hierarch_replay_bench hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_ghc
+    hierarch_plugin_solver_hqp hierarch_plugin_solver_tsid hierarch_plugin_solver_weighted)
+endif()

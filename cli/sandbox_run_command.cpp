@@ -44,8 +44,10 @@ int runSandboxRun(const std::vector<std::string>& args) {
   bar.finish();
 
   const sandbox::RunMetrics& m = r.metrics;
-  std::printf("scenario %s, solver %s: %.3f s simulated in %.2f s wall, controller %.1f us mean / %.1f us max\n",
-              m.scenario.c_str(), m.solver.c_str(), m.sim_time, m.wall_time, m.mean_step_time_us, m.max_step_time_us);
+  std::printf("scenario %s, solver %s: %.3f s simulated in %.2f s wall, controller %.1f us mean / %.1f us p99 / "
+              "%.1f us max, at most %d QP iterations\n",
+              m.scenario.c_str(), m.solver.c_str(), m.sim_time, m.wall_time, m.mean_step_time_us, m.p99_step_time_us,
+              m.max_step_time_us, m.max_qp_iterations);
   for (const sandbox::EventRecord& e : r.events) std::printf("  t = %7.3f  %s\n", e.time, e.text.c_str());
   std::printf("min obstacle distance %.5f m, max |qdot| %.5f rad/s, max torque violation %.3g, "
               "max position violation %.3g, integrated jerk %.4g\n",

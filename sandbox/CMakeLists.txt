@@ -42,6 +42,9 @@ add_library(hierarch_sandbox SHARED
   src/replay_assets.cpp
   src/replay_page.cpp
   src/simulation_runner.cpp
+  # a recorded run replayed through Controller::update alone (docs/performance.md)
+  src/controller_input_tape.cpp
+  src/controller_replay.cpp
 )
 add_library(hierarch::sandbox ALIAS hierarch_sandbox)
 

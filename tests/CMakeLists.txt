@@ -193,7 +193,7 @@ target_compile_definitions(ghc_no_allocation_test PRIVATE HIERARCH_CONFIGS_DIR="
 if(HIERARCH_BUILD_SANDBOX)
 foreach(sandbox_test scenario_parsing_test spring_table_test k1_run_test kuka_scenarios_test balance_scenarios_test
     table_push_scenarios_test icub_balance_test icub_table_push_test icub_ft_sensing_test robot_colliders_test
-    balance_h2b_test log_instant_test replay_page_test push_scenario_test)
+    balance_h2b_test log_instant_test replay_page_test push_scenario_test controller_replay_test)
   hierarch_test(${sandbox_test} sandbox/${sandbox_test}.cpp SANDBOX)
   target_compile_definitions(${sandbox_test} PRIVATE HIERARCH_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/sandbox/scenarios")
   add_dependencies(${sandbox_test} hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_ghc

@@ -10,8 +10,9 @@
 namespace hierarch::sandbox {
 
 ForceTaskFeedback::ForceTaskFeedback(const Scenario& scenario, Controller& controller, const SimulationWorld& world,
+                                     const NormalForceSource& forces,
                                      const ScenarioDirector& director, SimulationLog& log)
-    : controller_(controller), world_(world), director_(director), dt_(controller.controlPeriod()) {
+    : controller_(controller), forces_(forces), director_(director), dt_(controller.controlPeriod()) {
   std::vector<std::string> objects;
   for (int o = 0; o < world.numObjects(); ++o) objects.push_back(world.object(o).name);
   std::vector<std::string> names;
@@ -75,7 +76,7 @@ void ForceTaskFeedback::recordStep(const ProbeInstant& now, double* row) {
   const double t = now.t;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (Channel& c : channels_) {
-    c.measured[0] += c.smoothing * (world_.normalContactForce(c.link, c.object) - c.measured[0]);
+    c.measured[0] += c.smoothing * (forces_.normalContactForce(c.link, c.object) - c.measured[0]);
     const int index = controller_.taskIndex(c.task);
     // Under GHC a deleted task is present (alpha_ii = 1; the state below says
     // whether it counts); under the other solvers it acts no more.

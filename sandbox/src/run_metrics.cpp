@@ -24,6 +24,8 @@ std::string metricsJson(const RunMetrics& m) {
   w.key("wall_time").value(m.wall_time);
   w.key("mean_step_time_us").value(m.mean_step_time_us);
   w.key("max_step_time_us").value(m.max_step_time_us);
+  w.key("p99_step_time_us").value(m.p99_step_time_us);
+  w.key("max_qp_iterations").value(m.max_qp_iterations);
   w.key("min_obstacle_distance").value(m.min_obstacle_distance);
   w.key("max_abs_joint_velocity").value(m.max_abs_joint_velocity);
   w.key("max_torque_violation").value(m.max_torque_violation);

@@ -4,8 +4,9 @@
 
 namespace hierarch::sandbox {
 
-ScenarioDirector::ScenarioDirector(const Scenario& scenario, Controller& controller, SimulationWorld& world)
-    : scenario_(scenario), controller_(controller), world_(world) {
+ScenarioDirector::ScenarioDirector(const Scenario& scenario, Controller& controller, const SimulationWorld& world,
+                                   const NormalForceSource& forces)
+    : scenario_(scenario), controller_(controller), forces_(forces) {
   num_tasks_ = controller.numTasks();
   for (const ScenarioEvent& e : scenario.timeline) {
     checkControllerEvent(e, controller);
@@ -60,7 +61,7 @@ void ScenarioDirector::beforeUpdate(double t) {
   if (has_states_) {
     for (std::size_t k = 0; k < contacts_.size(); ++k)
       sequencer_.setFlag(static_cast<int>(k),
-                         world_.normalContactForce(contacts_[k].link, contacts_[k].object) > contacts_[k].force_above);
+                         forces_.normalContactForce(contacts_[k].link, contacts_[k].object) > contacts_[k].force_above);
     sequencer_.takeTransition(controller_, t);
   }
   // The timeline's events due now, then the state's (the order of the events' scheduling).

@@ -31,11 +31,9 @@
 #include "hierarch/sandbox/simulation_world.hpp"
 
 namespace hierarch::sandbox {
-namespace {
 
-/// The robot of the controller in Bullet, with the scenario's scene objects
-/// and `robot_colliders:` (before any contact link is looked up).
-std::unique_ptr<SimulationWorld> buildWorld(const Scenario& scenario, const Model& model, double dt) {
+/// Scene objects and robot colliders are added before any contact link is looked up.
+std::unique_ptr<SimulationWorld> buildScenarioWorld(const Scenario& scenario, const Model& model, double dt) {
   SimulationOptions options;
   options.period = dt;
   options.gravity = scenario.gravity;
@@ -58,6 +56,8 @@ std::unique_ptr<SimulationWorld> buildWorld(const Scenario& scenario, const Mode
   return world;
 }
 
+namespace {
+
 /// The probes of a run, in the order of their log columns.
 struct Probes {
   std::vector<std::unique_ptr<Probe>> all;
@@ -73,11 +73,11 @@ struct Probes {
 
 /// Every probe the scenario asks for (each checks its own section's names).
 Probes makeProbes(const Scenario& scenario, Controller& controller, SimulationWorld& world,
-                  const ScenarioDirector& director, int time_col, SimulationLog& log) {
+                  const NormalForceSource& forces, const ScenarioDirector& director, int time_col, SimulationLog& log) {
   const SceneLookup scene(world);
   Probes p;
   p.add(std::make_unique<JointProbe>(controller, controller.controlPeriod(), log));
-  auto force_tasks = std::make_unique<ForceTaskFeedback>(scenario, controller, world, director, log);
+  auto force_tasks = std::make_unique<ForceTaskFeedback>(scenario, controller, world, forces, director, log);
   const ForceTaskFeedback* feedback = force_tasks.get();
   p.add(std::make_unique<HierarchyProbe>(
       controller, director, time_col,
@@ -173,15 +173,16 @@ void drawProbePlots(const Scenario& scenario, const SimulationLog& log, const Pr
 class ClosedLoop {
  public:
   ClosedLoop(Controller& controller, SimulationWorld& world, ScenarioDirector& director, const Probes& probes,
-             SimulationLog& log, int time_col)
+             SimulationLog& log, int time_col, ControllerInputTape* tape)
       : controller_(controller), world_(world), director_(director), probes_(probes), log_(log), time_col_(time_col),
-        state_(controller.initialState()) {
+        tape_(tape), state_(controller.initialState()) {
     world.setRobotState(state_);
   }
 
   /// Reads the state, fires the events, solves, records the instant t, steps, records the step.
   void period(int k, double t) {
     world_.readRobotState(state_);
+    if (tape_ != nullptr) tape_->beginStep(t, state_);
     director_.beforeUpdate(t);
     for (const auto& probe : probes_.all) probe->beforeUpdate(t);
     const auto t0 = std::chrono::steady_clock::now();
@@ -194,6 +195,7 @@ class ClosedLoop {
     world_.setTorques(cmd.tau);
     world_.step();
     for (const auto& probe : probes_.all) probe->recordStep(now, row);
+    if (tape_ != nullptr) tape_->endStep(cmd);
   }
 
  private:
@@ -203,6 +205,7 @@ class ClosedLoop {
   const Probes& probes_;
   SimulationLog& log_;
   int time_col_;
+  ControllerInputTape* tape_;
   RobotState state_;
 };
 
@@ -215,16 +218,23 @@ RunResult runScenario(const std::string& scenario_path, const RunOptions& option
   overrides.solver = options.solver;
   std::unique_ptr<Controller> controller = Controller::fromConfig(scenario.controller, overrides);
   const double dt = controller->controlPeriod();
-  const std::unique_ptr<SimulationWorld> world = buildWorld(scenario, controller->model(), dt);
-  ScenarioDirector director(scenario, *controller, *world);
+  const std::unique_ptr<SimulationWorld> world = buildScenarioWorld(scenario, controller->model(), dt);
+  const int steps = static_cast<int>(std::llround(scenario.duration / dt));
+  std::unique_ptr<RecordingForceSource> recorder;
+  if (options.record_inputs != nullptr) {
+    const Model& model = controller->model();
+    options.record_inputs->reserve(steps, model.nq, model.nv, model.numActuated());
+    recorder = std::make_unique<RecordingForceSource>(*world, *options.record_inputs);
+  }
+  const NormalForceSource& forces = recorder ? static_cast<const NormalForceSource&>(*recorder) : *world;
+  ScenarioDirector director(scenario, *controller, *world, forces);
 
   SimulationLog log;
   const int time_col = log.addColumn("time");
-  Probes probes = makeProbes(scenario, *controller, *world, director, time_col, log);
-  const int steps = static_cast<int>(std::llround(scenario.duration / dt));
+  Probes probes = makeProbes(scenario, *controller, *world, forces, director, time_col, log);
   log.reserve(steps);
 
-  ClosedLoop loop(*controller, *world, director, probes, log, time_col);
+  ClosedLoop loop(*controller, *world, director, probes, log, time_col, options.record_inputs);
   const auto wall_start = std::chrono::steady_clock::now();
   const int progress_every = std::max(1, steps / 100);
   for (int k = 0; k < steps; ++k) {

@@ -9,7 +9,7 @@ import hierarch
 from conftest import KUKA_URDF, SCENARIOS, cli, requires_sandbox
 
 K1 = SCENARIOS / "k1_priority_switching.yaml"
-TIMING = {"wall_time", "mean_step_time_us", "max_step_time_us"}
+TIMING = {"wall_time", "mean_step_time_us", "max_step_time_us", "p99_step_time_us"}
 
 
 @pytest.fixture(autouse=True)

@@ -35,13 +35,13 @@ TEST(K1Run, LimitsHoldAndMetricsHaveTheDocumentedKeys) {
   // Top-level keys: the lines indented by exactly two spaces.
   std::vector<std::string> keys;
   std::istringstream lines(text.str());
-  const std::regex top("^  \"([a-z_]+)\": ");
+  const std::regex top("^  \"([a-z0-9_]+)\": ");
   for (std::string line; std::getline(lines, line);) {
     std::smatch match;
     if (std::regex_search(line, match, top)) keys.push_back(match[1]);
   }
   const std::vector<std::string> expected = {"scenario", "solver", "sim_time", "wall_time", "mean_step_time_us",
-                                             "max_step_time_us", "min_obstacle_distance", "max_abs_joint_velocity",
+                                             "max_step_time_us", "p99_step_time_us", "max_qp_iterations", "min_obstacle_distance", "max_abs_joint_velocity",
                                              "max_torque_violation", "max_position_violation", "failed_steps",
                                              "relaxed_steps", "fallback_steps", "integrated_jerk_total",
                                              "contact_force_rms_error", "phases"};

@@ -1,8 +1,20 @@
 #include "hierarch/sandbox/probes/solver_probe.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace hierarch::sandbox {
+
+double SolverProbe::stepTimeQuantile(const SimulationLog& log, double p) const {
+  std::vector<double> times;
+  times.reserve(static_cast<std::size_t>(log.numRows()));
+  for (int r = 0; r < log.numRows(); ++r) times.push_back(log.at(r, time_col_));
+  if (times.empty()) return 0.0;
+  const auto rank = static_cast<std::size_t>(std::ceil(p * static_cast<double>(times.size())));
+  const auto nth = times.begin() + static_cast<std::ptrdiff_t>(std::min(std::max<std::size_t>(rank, 1), times.size()) - 1);
+  std::nth_element(times.begin(), nth, times.end());
+  return *nth;
+}
 
 SolverProbe::SolverProbe(SimulationLog& log)
     : iterations_col_(log.addColumn("qp_iterations")),
@@ -16,6 +28,7 @@ void SolverProbe::recordInstant(const ProbeInstant& now, double* row) {
   ++steps_;
   time_sum_ += now.solve_time_us;
   time_max_ = std::max(time_max_, now.solve_time_us);
+  max_iterations_ = std::max(max_iterations_, cmd.iterations);
   const bool failed = !isSolved(cmd.status);
   // A failure (rare) may allocate its message.
   if (failed) {
@@ -40,9 +53,11 @@ void SolverProbe::recordInstant(const ProbeInstant& now, double* row) {
   row[status_col_] = failed ? 0.0 : 1.0;
 }
 
-void SolverProbe::finish(SimulationLog&, RunMetrics& m) {
+void SolverProbe::finish(SimulationLog& log, RunMetrics& m) {
   m.mean_step_time_us = steps_ > 0 ? time_sum_ / steps_ : 0.0;
   m.max_step_time_us = time_max_;
+  m.p99_step_time_us = stepTimeQuantile(log, 0.99);
+  m.max_qp_iterations = max_iterations_;
   m.failed_steps = failed_steps_;
   m.relaxed_steps = relaxed_steps_;
   m.fallback_steps = fallback_steps_;

@@ -36,9 +36,10 @@ namespace hierarch::sandbox {
 class ForceTaskFeedback : public Probe {
  public:
   /// Resolves tasks, frames and objects (ConfigError file:line on a mistake)
-  /// and adds the log columns.
+  /// and adds the log columns. The forces are read from `forces` (the world
+  /// itself, or a recorded run's tape).
   ForceTaskFeedback(const Scenario& scenario, Controller& controller, const SimulationWorld& world,
-                    const ScenarioDirector& director, SimulationLog& log);
+                    const NormalForceSource& forces, const ScenarioDirector& director, SimulationLog& log);
 
   bool empty() const { return channels_.empty(); }
   /// Log columns of the measured forces and of the references, one per task.
@@ -71,7 +72,7 @@ class ForceTaskFeedback : public Probe {
     double entered_states = 0.0; ///< when the current stay in `states` began
   };
   Controller& controller_;
-  const SimulationWorld& world_;
+  const NormalForceSource& forces_;
   const ScenarioDirector& director_;
   std::vector<Channel> channels_;
   double steady_sq_ = 0.0, peak_ = 0.0, dt_ = 0.001;

@@ -21,6 +21,8 @@ struct RunMetrics {
   std::string scenario, solver;
   double sim_time = 0.0, wall_time = 0.0;
   double mean_step_time_us = 0.0, max_step_time_us = 0.0;
+  double p99_step_time_us = 0.0;  ///< 99th percentile (nearest rank) of the step times
+  int max_qp_iterations = 0;      ///< the most QP iterations of one Controller::update
   double min_obstacle_distance = std::numeric_limits<double>::quiet_NaN();  ///< NaN (null) without an obstacle
   double max_abs_joint_velocity = 0.0;
   double max_torque_violation = 0.0;

@@ -12,6 +12,7 @@
 
 #include "hierarch/problem/controller.hpp"
 #include "hierarch/sandbox/lemniscate_trajectory.hpp"
+#include "hierarch/sandbox/normal_force_source.hpp"
 #include "hierarch/sandbox/scenario.hpp"
 #include "hierarch/sandbox/simulation_world.hpp"
 #include "hierarch/sequencing/event_timeline.hpp"
@@ -47,7 +48,10 @@ class ScenarioDirector {
  public:
   /// Checks every name against the controller and the world; throws
   /// ConfigError (file:line) for unknown tasks, frames, objects, bad sizes.
-  ScenarioDirector(const Scenario& scenario, Controller& controller, SimulationWorld& world);
+  /// The `on_contact` conditions read their forces from `forces` (the world
+  /// itself, or a recorded run's tape).
+  ScenarioDirector(const Scenario& scenario, Controller& controller, const SimulationWorld& world,
+                   const NormalForceSource& forces);
 
   /// Everything due at time t, before Controller::update(state, t).
   void beforeUpdate(double t);
@@ -84,7 +88,7 @@ class ScenarioDirector {
 
   const Scenario& scenario_;
   Controller& controller_;
-  SimulationWorld& world_;
+  const NormalForceSource& forces_;
   EventTimeline timeline_;
   TaskSequencer sequencer_;
   bool has_states_ = false;

@@ -8,7 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "hierarch/model/model.hpp"
+#include "hierarch/sandbox/controller_input_tape.hpp"
 #include "hierarch/sandbox/run_metrics.hpp"
+#include "hierarch/sandbox/scenario.hpp"
+#include "hierarch/sandbox/simulation_world.hpp"
 
 namespace hierarch::sandbox {
 
@@ -20,6 +24,9 @@ struct RunOptions {
   bool replay = true;       ///< write DIR/replay.html (when the build has the replay assets)
   /// Called about every 1% of the run with (sim time, duration).
   std::function<void(double, double)> progress;
+  /// When set, receives what the run fed its controller, for replayController
+  /// (the tape is reserved for the run: recording does not allocate).
+  ControllerInputTape* record_inputs = nullptr;
 };
 
 struct RunResult {
@@ -36,5 +43,9 @@ struct RunResult {
 
 /// Throws ConfigError (file:line), ModelError or std::runtime_error.
 RunResult runScenario(const std::string& scenario_path, const RunOptions& options);
+
+/// The scenario's Bullet world for a controller's model: the robot, the scene
+/// objects and the `robot_colliders:` (ConfigError file:line on a mistake).
+std::unique_ptr<SimulationWorld> buildScenarioWorld(const Scenario& scenario, const Model& model, double dt);
 
 }  // namespace hierarch::sandbox

@@ -22,6 +22,7 @@
 #include "hierarch/sandbox/bullet_link_colliders.hpp"
 #include "hierarch/sandbox/bullet_multibody_builder.hpp"
 #include "hierarch/sandbox/bullet_state_mapping.hpp"
+#include "hierarch/sandbox/normal_force_source.hpp"
 #include "hierarch/sandbox/robot_collider.hpp"
 #include "hierarch/sandbox/scene_object.hpp"
 #include "hierarch/sandbox/spring_table.hpp"
@@ -37,12 +38,12 @@ struct SimulationOptions {
   bool joint_end_stops = true;
 };
 
-class SimulationWorld {
+class SimulationWorld : public NormalForceSource {
  public:
   /// Throws std::runtime_error when Bullet is not built in double precision,
   /// ModelError when the URDF does not match the model.
   SimulationWorld(const Model& model, const std::string& urdf_path, const SimulationOptions& options);
-  ~SimulationWorld();
+  ~SimulationWorld() override;
   SimulationWorld(const SimulationWorld&) = delete;
   SimulationWorld& operator=(const SimulationWorld&) = delete;
 
@@ -87,7 +88,7 @@ class SimulationWorld {
   /// link (robot_link >= -1) or the whole robot (robot_link = kAllLinks), from
   /// the dispatcher's persistent manifolds of the last step.
   static constexpr int kAllLinks = -100;
-  double normalContactForce(int robot_link, int object) const;
+  double normalContactForce(int robot_link, int object) const override;
   /// Total contact force (N, world axes) that the object exerts on one robot
   /// link (or on the whole robot, kAllLinks): normal and friction impulses of
   /// the last step's manifold points divided by the period. `centroid`, when

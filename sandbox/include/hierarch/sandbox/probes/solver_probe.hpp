@@ -6,8 +6,8 @@
 // `relaxed`, RunMetrics::relaxed_steps) and those that got the fallback
 // command (RunMetrics::fallback_steps), and lists each run of consecutive
 // failures in events.csv (its start with the status and the cause, its end).
-// Metrics: mean_step_time_us, max_step_time_us and the counts; the task-error
-// plot marks the failed steps.
+// Metrics: mean_step_time_us, p99_step_time_us, max_step_time_us,
+// max_qp_iterations and the counts; the task-error plot marks the failed steps.
 #include <string>
 #include <vector>
 
@@ -31,9 +31,12 @@ class SolverProbe : public Probe {
   const std::vector<EventRecord>* events() const override { return &events_; }
 
  private:
+  /// The p-quantile (nearest rank) of the step_time_us column.
+  double stepTimeQuantile(const SimulationLog& log, double p) const;
   static constexpr int kMaxListedFailures = 100;  ///< runs of failures listed in events.csv
   int iterations_col_, time_col_, status_col_;
   double time_sum_ = 0.0, time_max_ = 0.0;
+  int max_iterations_ = 0;
   int steps_ = 0, failed_steps_ = 0, relaxed_steps_ = 0, fallback_steps_ = 0;
   int failures_in_run_ = 0, listed_runs_ = 0;
   std::string first_failure_;
