@@ -6,6 +6,16 @@
 //   dual step direction    r = R^-1 d1        (= N* n_p),
 //   full step              t2 = -s_p / (z^T n_p) = -s_p / |d2|^2,
 //   partial step           t1 = min over active inequalities with r_j > 0 of u_j / r_j.
+//
+// In the range space of the active set: neither J nor J2 is formed. Only Q1,
+// the first q columns of Q (n x q, orthonormal), and R are kept; with
+// v = L^-1 n_p (a forward substitution on H's profile):
+//   d1 = Q1^T v,  w = v - Q1 d1 (= Q2 d2, |w| = |d2|),  z = L^-T w,
+// and adding the constraint appends w / |w| to Q1 (Gram-Schmidt, done twice
+// for orthogonality to roundoff) and [d1; |w|] to R. An iteration costs O(n q)
+// plus two substitutions with L, instead of the O(n^2) of J's rotations: the
+// working matrix grows with the active constraints, not with n, and a block
+// diagonal H (GHC: one block per task) keeps its substitutions per block.
 #include "hierarch/qp/active_set_qp.hpp"
 
 #include <algorithm>
@@ -67,37 +77,11 @@ inline void givens(double a, double b, double& c, double& s, double& h) {
   s = b / h;
 }
 
-// Applies a chain of rotations to the columns of J (n rows, column stride ld):
-// for k = last down to first + 1, columns (k-1, k) <- (c_k J_{k-1} + s_k J_k,
-// -s_k J_{k-1} + c_k J_k). Each row block is swept once with the running
+// Applies a chain of rotations to the columns of Q1 (n rows, column stride ld):
+// for j = first .. last - 1, columns (j, j+1) <- (c_j J_j + s_j J_{j+1},
+// -s_j J_j + c_j J_{j+1}). Each row block is swept once with the running
 // column kept in registers, instead of reading and writing two whole columns
 // per rotation.
-template <int Block>
-inline void chainDownBlock(double* J, int ld, int row, int first, int last, const double* c, const double* s) {
-  double carry[Block];
-  for (int r = 0; r < Block; ++r) carry[r] = J[static_cast<std::ptrdiff_t>(last) * ld + row + r];
-  for (int k = last; k > first; --k) {
-    double* prev = J + static_cast<std::ptrdiff_t>(k - 1) * ld + row;
-    double* cur = J + static_cast<std::ptrdiff_t>(k) * ld + row;
-    const double ck = c[k], sk = s[k];
-    for (int r = 0; r < Block; ++r) {
-      const double a = prev[r];
-      cur[r] = -sk * a + ck * carry[r];
-      carry[r] = ck * a + sk * carry[r];
-    }
-  }
-  double* out = J + static_cast<std::ptrdiff_t>(first) * ld + row;
-  for (int r = 0; r < Block; ++r) out[r] = carry[r];
-}
-
-void rotateChainDown(double* J, int ld, int n, int first, int last, const double* c, const double* s) {
-  int row = 0;
-  for (; row + kRowBlock <= n; row += kRowBlock) chainDownBlock<kRowBlock>(J, ld, row, first, last, c, s);
-  for (; row + 2 <= n; row += 2) chainDownBlock<2>(J, ld, row, first, last, c, s);
-  for (; row < n; ++row) chainDownBlock<1>(J, ld, row, first, last, c, s);
-}
-
-// For j = first .. last - 1, columns (j, j+1) <- (c_j J_j + s_j J_{j+1}, -s_j J_j + c_j J_{j+1}).
 template <int Block>
 inline void chainUpBlock(double* J, int ld, int row, int first, int last, const double* c, const double* s) {
   double carry[Block];
@@ -134,7 +118,7 @@ void ActiveSetQp::reserve(int n, int n_eq, int n_in) {
   cap_in_ = n_in;
   U_.setZero(n, n);
   first_.assign(static_cast<std::size_t>(n), 0);
-  J_.setZero(n, n);
+  Q_.setZero(n, n);
   R_.setZero(n, n);
   d_.setZero(n);
   z_.setZero(n);
@@ -143,6 +127,7 @@ void ActiveSetQp::reserve(int n, int n_eq, int n_in) {
   gc_.setZero(n);
   gs_.setZero(n);
   np_.setZero(n);
+  w_.setZero(n);
   ax_.setZero(n_in);
   norm_eq_.setZero(n_eq);
   norm_in_.setZero(n_in);
@@ -212,44 +197,72 @@ double ActiveSetQp::waiveThreshold(int id) const {
   return kWaive * inherited;
 }
 
-// d = J^T n_p.
-void ActiveSetQp::computeD(int id) {
-  const int n = n_;
-  auto J = J_.topLeftCorner(n, n);
-  auto d = d_.head(n);
-  if (id < n_eq_ + 2 * n_in_) {
-    auto np = np_.head(n);
-    if (id < n_eq_) {
-      np = p_->A_eq.row(id).transpose();
-    } else {
-      const int k = id - n_eq_;
-      np = p_->A.row(k / 2).transpose();
-      if (k % 2 == 1) np = -np;
-    }
-    d.noalias() = J.transpose() * np;
-  } else {
-    const int k = id - n_eq_ - 2 * n_in_;
-    d = J.row(k / 2).transpose();
-    if (k % 2 == 1) d = -d;
+// v = L^-1 b in place (L = U^T: forward substitution on the profile), from
+// row `from` on (the entries of b before it are zero).
+void ActiveSetQp::solveLower(Eigen::VectorXd& b, int from) const {
+  for (int j = from; j < n_; ++j) {
+    const int f = std::max(first_[j], from);
+    double v = b(j);
+    if (j > f) v -= U_.col(j).segment(f, j - f).dot(b.segment(f, j - f));
+    b(j) = v / U_(j, j);
   }
 }
 
-// Adds the constraint whose d = J^T n_p is in d_ as active position q.
-void ActiveSetQp::appendToFactorisation(int id, bool equality) {
-  const int n = n_, q = q_;
-  // Rotate d(q+1..n-1) into d(q), the same rotations on the columns of J.
-  if (q + 1 < n) {
-    double* c = gc_.data();
-    double* s = gs_.data();
-    for (int k = n - 1; k > q; --k) {
-      double h;
-      givens(d_(k - 1), d_(k), c[k], s[k], h);
-      d_(k - 1) = h;
-      d_(k) = 0.0;
-    }
-    rotateChainDown(J_.data(), static_cast<int>(J_.outerStride()), n, q, n - 1, c, s);
+// z = L^-T w in place (back substitution with U on the profile).
+void ActiveSetQp::solveUpper(Eigen::VectorXd& w) const {
+  for (int k = n_ - 1; k >= 0; --k) {
+    if (w(k) == 0.0) continue;
+    w(k) /= U_(k, k);
+    const int f = first_[k];
+    if (k > f) w.segment(f, k - f) -= w(k) * U_.col(k).segment(f, k - f);
   }
-  for (int i = 0; i <= q; ++i) R_(i, q) = d_(i);
+}
+
+// v = L^-1 n_p, d1 = Q1^T v into d_.head(q), w = v - Q1 d1 into w_; returns
+// |v| (= |d|). Gram-Schmidt twice: w orthogonal to Q1 to roundoff.
+double ActiveSetQp::computeD(int id) {
+  const int n = n_, q = q_;
+  auto& v = np_;
+  int from = 0;
+  if (id < n_eq_ + 2 * n_in_) {
+    if (id < n_eq_) {
+      v.head(n) = p_->A_eq.row(id).transpose();
+    } else {
+      const int k = id - n_eq_;
+      v.head(n) = p_->A.row(k / 2).transpose();
+      if (k % 2 == 1) v.head(n) = -v.head(n);
+    }
+  } else {
+    const int k = id - n_eq_ - 2 * n_in_;
+    const int j = k / 2;
+    v.head(n).setZero();
+    v(j) = (k % 2 == 1) ? -1.0 : 1.0;
+    from = j;
+  }
+  solveLower(v, from);
+  const double v_norm = v.head(n).norm();
+  auto w = w_.head(n);
+  w = v.head(n);
+  auto d1 = d_.head(q);
+  if (q > 0) {
+    auto Q1 = Q_.topLeftCorner(n, q);
+    d1.noalias() = Q1.transpose() * w;
+    w.noalias() -= Q1 * d1;
+    auto again = r_.head(q);  // scratch: r_ is computed from d1 afterwards
+    again.noalias() = Q1.transpose() * w;
+    w.noalias() -= Q1 * again;
+    d1 += again;
+  }
+  return v_norm;
+}
+
+// Adds the constraint of the last computeD() (d1 in d_, w in w_, |w| = w_norm)
+// as active position q: Q1 gains w / |w|, R the column [d1; |w|].
+void ActiveSetQp::appendToFactorisation(int id, bool equality, double w_norm) {
+  const int n = n_, q = q_;
+  Q_.col(q).head(n) = w_.head(n) / w_norm;
+  for (int i = 0; i < q; ++i) R_(i, q) = d_(i);
+  R_(q, q) = w_norm;
   active_[q] = id;
   active_is_eq_[q] = equality ? 1 : 0;
   is_active_[id] = 1;
@@ -283,7 +296,7 @@ void ActiveSetQp::dropFromFactorisation(int k) {
       R_(j + 1, col) = -s[j] * ra + c[j] * rb;
     }
   }
-  if (k < q - 1) rotateChainUp(J_.data(), static_cast<int>(J_.outerStride()), n, k, q - 1, c, s);
+  if (k < q - 1) rotateChainUp(Q_.data(), static_cast<int>(Q_.outerStride()), n, k, q - 1, c, s);
   q_ = q - 1;
 }
 
@@ -296,10 +309,9 @@ ActiveSetQp::AddOutcome ActiveSetQp::addConstraint(int id, bool equality) {
   for (;;) {
     if (iterations_ >= options.max_iterations) return AddOutcome::IterationLimit;
     const int q = q_;
-    computeD(id);
+    const double d_norm = computeD(id);
     const double s = slack(id);
-    const double d_norm = d_.head(n).norm();
-    const double d2_norm = d_.segment(q, n - q).norm();
+    const double d2_norm = w_.head(n).norm();
     const bool dependent = !(d2_norm > kDependence * d_norm);
 
     // r = R^-1 d1 (back substitution, column oriented).
@@ -333,7 +345,8 @@ ActiveSetQp::AddOutcome ActiveSetQp::addConstraint(int id, bool equality) {
     if (!dependent) {
       t2 = -s / (d2_norm * d2_norm);
       if (!equality) t2 = std::max(t2, 0.0);
-      z_.head(n).noalias() = J_.block(0, q, n, n - q) * d_.segment(q, n - q);
+      z_.head(n) = w_.head(n);
+      solveUpper(z_);
     }
 
     if (t2 == kInf && t1 == kInf) {
@@ -359,7 +372,7 @@ ActiveSetQp::AddOutcome ActiveSetQp::addConstraint(int id, bool equality) {
     u_.head(q) -= t * r;
     u_(q) += t;
     if (t2 <= t1) {
-      appendToFactorisation(id, equality);
+      appendToFactorisation(id, equality, d2_norm);
       return AddOutcome::Added;
     }
     u_(block) = 0.0;
@@ -416,12 +429,11 @@ int ActiveSetQp::mostViolated(bool warm_only) {
   return best;
 }
 
-// H = U^T U, then J = U^-1 (= L^-T with L = U^T). False: H not positive definite.
-// Both exploit H's profile (skyline): with f_j the first non-zero row of column
-// j (upper triangle), U(i, j) = 0 for i < f_j, and the inverse of a block
-// diagonal H stays block diagonal, so a QP whose Hessian is made of
+// H = U^T U (L = U^T). False: H not positive definite. It exploits H's
+// profile (skyline): with f_j the first non-zero row of column j (upper
+// triangle), U(i, j) = 0 for i < f_j, so a QP whose Hessian is made of
 // independent blocks (GHC: one per task) costs the sum of its blocks' cubes,
-// not the cube of their sum.
+// not the cube of their sum, and so do the substitutions with U.
 bool ActiveSetQp::factorise() {
   const int n = n_;
   const Eigen::MatrixXd& H = p_->H;
@@ -440,17 +452,6 @@ bool ActiveSetQp::factorise() {
     const double pivot = H(j, j) - U_.col(j).segment(f, j - f).squaredNorm();
     if (!(pivot > min_pivot) || max_diag == 0.0) return false;
     U_(j, j) = std::sqrt(pivot);
-  }
-  for (int j = 0; j < n; ++j) {
-    auto col = J_.col(j).head(n);
-    col.setZero();
-    col(j) = 1.0;
-    for (int k = j; k >= 0; --k) {
-      if (col(k) == 0.0) continue;
-      col(k) /= U_(k, k);
-      const int f = first_[k];
-      if (k > f) col.segment(f, k - f) -= col(k) * U_.col(k).segment(f, k - f);
-    }
   }
   return true;
 }
@@ -516,11 +517,10 @@ QpStatus ActiveSetQp::solve(const QpProblem& problem, QpResult& result) {
   for (int i = 0; i < n_eq; ++i) norm_eq_(i) = problem.A_eq.row(i).norm();
   for (int i = 0; i < n_in; ++i) norm_in_(i) = problem.A.row(i).norm();
 
-  // Unconstrained minimum x = -H^-1 g = -J J^T g.
-  auto J = J_.topLeftCorner(n, n);
-  d_.head(n).noalias() = J.transpose() * problem.g;
-  x.setZero();
-  x.noalias() -= J * d_.head(n);  // (-(J * d) would build a temporary)
+  // Unconstrained minimum x = -H^-1 g = -U^-1 U^-T g.
+  x = -problem.g;
+  solveLower(x, 0);
+  solveUpper(x);
 
   // Equalities first: A_eq, then rows with l == u, then bounds with lb == ub.
   for (int id = 0; id < n_eq + 2 * n_in + 2 * (has_bounds_ ? n : 0); ++id) {

@@ -7,8 +7,9 @@
 // adds the equalities (exactly, never dropped), then repeatedly the most
 // violated inequality, taking partial steps (dropping the active inequality
 // whose multiplier would turn negative) or full steps (adding the constraint).
-// The QR factorisation L^-1 N = Q [R; 0] of the active normals N is kept as
-// J = L^-T Q and R and updated with Givens rotations. Every iterate is dual
+// The QR factorisation L^-1 N = Q1 R of the active normals N is kept in the
+// range space of the active set (Q1 and R only, n x q and q x q), grown by
+// Gram-Schmidt and shrunk with Givens rotations; an iteration costs O(n q). Every iterate is dual
 // feasible; the first primal feasible iterate is the optimum, and a violated
 // constraint that admits no step proves the problem infeasible.
 //
@@ -63,9 +64,11 @@ class ActiveSetQp : public QpBackend {
   double slack(int id) const;
   double violationThreshold(int id) const;
   double waiveThreshold(int id) const;
-  void computeD(int id);
+  double computeD(int id);
+  void solveLower(Eigen::VectorXd& b, int from) const;
+  void solveUpper(Eigen::VectorXd& w) const;
   AddOutcome addConstraint(int id, bool equality);
-  void appendToFactorisation(int id, bool equality);
+  void appendToFactorisation(int id, bool equality, double w_norm);
   void dropFromFactorisation(int position);
   int mostViolated(bool warm_only);
   bool factorise();
@@ -75,9 +78,9 @@ class ActiveSetQp : public QpBackend {
 
   // Workspaces (sized by reserve(); only the leading parts are used).
   Eigen::MatrixXd U_;  // Cholesky factor, H = U^T U (upper triangle).
-  Eigen::MatrixXd J_;  // L^-T Q.
+  Eigen::MatrixXd Q_;  // Q1: orthonormal basis of L^-1 N, the first q columns used.
   Eigen::MatrixXd R_;  // Upper triangular, q x q used.
-  Eigen::VectorXd d_, z_, r_, u_, np_, ax_, norm_eq_, norm_in_;
+  Eigen::VectorXd d_, z_, r_, u_, np_, w_, ax_, norm_eq_, norm_in_;
   Eigen::VectorXd gc_, gs_;  // Givens cosines and sines of one update.
   std::vector<int> active_;
   std::vector<char> active_is_eq_;
