@@ -121,6 +121,8 @@ class GhcSolver final : public HierarchySolver {
     W_z_ = Eigen::MatrixXd::Zero(wr, full_.numVariables());
     w_b_ = Eigen::VectorXd::Zero(wr);
     qp_->reserve(full_.numVariables(), n_eq_, n_in_);
+    written_spans_.clear();
+    written_spans_.reserve(static_cast<std::size_t>(nt_));
     configured_ = nt_ > 0;
   }
 
@@ -157,7 +159,7 @@ class GhcSolver final : public HierarchySolver {
     // --- Objective: block diagonal over the qdd' blocks --------------------------
     Eigen::MatrixXd& H = problem.H;
     Eigen::VectorXd& g = problem.g;
-    H.setZero();
+    clearObjective(problem);
     g.setZero();
     H.diagonal().setConstant(2.0 * settings_.regularization);
     H.diagonal().tail(nw_).setConstant(2.0 * settings_.wrench_regularization);
@@ -346,8 +348,26 @@ class GhcSolver final : public HierarchySolver {
     } else {
       rewrite(W_x_.topRows(m), na_ + nw_, Wz);
     }
-    problem.H.noalias() += (2.0 * weight) * Wz.transpose() * Wz;
-    problem.g.noalias() -= (2.0 * weight) * Wz.transpose() * w_b_.head(m);
+    // Only the columns the rows touch (a contact's force set-point: its wrench
+    // variables alone): a product over all of z would cost nz^2 m and fill H.
+    int c0 = 0, c1 = nz;
+    while (c0 < nz && Wz.col(c0).isZero(0.0)) ++c0;
+    while (c1 > c0 && Wz.col(c1 - 1).isZero(0.0)) --c1;
+    if (c1 == c0) return;
+    written_spans_.push_back({&problem, c0, c1 - c0});
+    const auto Ws = Wz.middleCols(c0, c1 - c0);
+    problem.H.block(c0, c0, c1 - c0, c1 - c0).noalias() += (2.0 * weight) * Ws.transpose() * Ws;
+    problem.g.segment(c0, c1 - c0).noalias() -= (2.0 * weight) * Ws.transpose() * w_b_.head(m);
+  }
+
+  // H is zero outside what the solves write: its diagonal, the qdd' blocks and
+  // the wrench tasks' spans. Clearing those alone, not all of H (nz^2 doubles,
+  // 0.6 MB on H1's humanoid, a tenth of the step's time).
+  void clearObjective(QpProblem& problem) {
+    for (const WrittenSpan& w : written_spans_) w.problem->H.block(w.begin, w.begin, w.size, w.size).setZero();
+    written_spans_.clear();
+    for (int m = 0; m < nm_; ++m) problem.H.block(m * nv_, m * nv_, nv_, nv_).setZero();
+    problem.H.diagonal().setZero();
   }
 
   // rows [a_q | a_rest] over [qdd | rest]  ->  [a_q P_1 | ... | a_q P_m | a_rest] over z
@@ -384,6 +404,11 @@ class GhcSolver final : public HierarchySolver {
   std::vector<int> torque_row_;          // actuated joint -> equality row defining it
   std::vector<char> defines_torque_;     // equality row -> defines a torque
   Eigen::MatrixXd W_x_, W_r_, W_z_;      // one wrench task's rows over x, [qdd | w], z
+  struct WrittenSpan {
+    QpProblem* problem;
+    int begin, size;  // H(begin.., begin..) written by a wrench task
+  };
+  std::vector<WrittenSpan> written_spans_;  // since the last clearObjective()
   Eigen::VectorXd w_b_;
   std::function<std::unique_ptr<QpBackend>()> make_qp_;
   std::unique_ptr<QpBackend> qp_;

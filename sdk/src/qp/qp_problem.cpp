@@ -40,10 +40,10 @@ namespace {
 
 template <typename Derived>
 bool allFinite(const Eigen::DenseBase<Derived>& m) {
-  for (Eigen::Index j = 0; j < m.cols(); ++j)
-    for (Eigen::Index i = 0; i < m.rows(); ++i)
-      if (!std::isfinite(m(i, j))) return false;
-  return true;
+  // x - x is 0 for a finite x and NaN otherwise; a sum of them is a
+  // vectorised reduction (Eigen's allFinite() is a scalar loop here).
+  if (m.size() == 0) return true;
+  return !std::isnan((m.derived().array() - m.derived().array()).sum());
 }
 
 template <typename Derived>
@@ -64,6 +64,26 @@ bool fail(QpResult& result, Eigen::Index n, QpStatus status, std::string message
 
 std::string dims(Eigen::Index rows, Eigen::Index cols) {
   return std::to_string(rows) + " x " + std::to_string(cols);
+}
+
+// Whether |H(i, j) - H(j, i)| <= tolerance everywhere; (i, j) of the first
+// pair that is not. Tile by tile, so that the column-major reads of one tile
+// and the transposed reads of its mirror stay in cache.
+bool isSymmetric(const Eigen::MatrixXd& H, double tolerance, Eigen::Index& bad_i, Eigen::Index& bad_j) {
+  constexpr Eigen::Index kTile = 32;
+  const Eigen::Index n = H.rows();
+  for (Eigen::Index tj = 0; tj < n; tj += kTile)
+    for (Eigen::Index ti = tj; ti < n; ti += kTile) {
+      const Eigen::Index j_end = std::min(tj + kTile, n), i_end = std::min(ti + kTile, n);
+      for (Eigen::Index j = tj; j < j_end; ++j)
+        for (Eigen::Index i = std::max(ti, j + 1); i < i_end; ++i)
+          if (std::abs(H(i, j) - H(j, i)) > tolerance) {
+            bad_i = i;
+            bad_j = j;
+            return false;
+          }
+    }
+  return true;
 }
 
 }  // namespace
@@ -95,14 +115,11 @@ bool validateQpProblem(const QpProblem& p, QpResult& result) {
   if (anyNan(p.l) || anyNan(p.u)) return invalid("l or u has a NaN entry");
   if (anyNan(p.lb) || anyNan(p.ub)) return invalid("lb or ub has a NaN entry");
 
-  double h_scale = 0.0;
-  for (Eigen::Index j = 0; j < n; ++j)
-    for (Eigen::Index i = 0; i < n; ++i) h_scale = std::max(h_scale, std::abs(p.H(i, j)));
-  for (Eigen::Index j = 0; j < n; ++j)
-    for (Eigen::Index i = j + 1; i < n; ++i)
-      if (std::abs(p.H(i, j) - p.H(j, i)) > 1e-10 * std::max(1.0, h_scale))
-        return invalid("H is not symmetric: H(" + std::to_string(i) + "," + std::to_string(j) + ") != H(" +
-                       std::to_string(j) + "," + std::to_string(i) + ")");
+  const double h_scale = n > 0 ? p.H.cwiseAbs().maxCoeff() : 0.0;
+  Eigen::Index asym_i = -1, asym_j = -1;
+  if (!isSymmetric(p.H, 1e-10 * std::max(1.0, h_scale), asym_i, asym_j))
+    return invalid("H is not symmetric: H(" + std::to_string(asym_i) + "," + std::to_string(asym_j) + ") != H(" +
+                   std::to_string(asym_j) + "," + std::to_string(asym_i) + ")");
 
   const double inf = std::numeric_limits<double>::infinity();
   for (Eigen::Index i = 0; i < n_in; ++i) {
