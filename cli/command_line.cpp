@@ -7,6 +7,13 @@ std::string CommandLine::option(const std::string& name, const std::string& fall
   return it == options.end() ? fallback : it->second;
 }
 
+std::vector<std::string> CommandLine::values(const std::string& name) const {
+  std::vector<std::string> out;
+  for (const auto& [key, value] : ordered)
+    if (key == name) out.push_back(value);
+  return out;
+}
+
 int CommandLine::intOption(const std::string& name, int fallback) const {
   const auto it = options.find(name);
   if (it == options.end()) return fallback;
@@ -32,6 +39,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::se
     } else if (options.count(a)) {
       if (i + 1 >= args.size()) throw UsageError("option " + a + " expects a value");
       out.options[a] = args[++i];
+      out.ordered.emplace_back(a, args[i]);
     } else {
       throw UsageError("unknown option '" + a + "'");
     }

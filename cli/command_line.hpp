@@ -19,7 +19,11 @@ class UsageError : public std::runtime_error {
 struct CommandLine {
   std::vector<std::string> positional;
   std::set<std::string> flags;
-  std::map<std::string, std::string> options;
+  std::map<std::string, std::string> options;  ///< The last value of each option
+  std::vector<std::pair<std::string, std::string>> ordered;  ///< Every option given, in order
+
+  /// Every value of a repeatable option (e.g. --set), in order.
+  std::vector<std::string> values(const std::string& name) const;
 
   bool has(const std::string& flag) const { return flags.count(flag) > 0; }
   std::string option(const std::string& name, const std::string& fallback) const;

@@ -8,20 +8,25 @@
 #include "progress_bar.hpp"
 #include "hierarch/sandbox/scenario.hpp"
 #include "hierarch/sandbox/simulation_runner.hpp"
+#include "hierarch/sandbox/yaml_overrides.hpp"
 
 namespace hierarch::cli {
 
 const char* const kSandboxRunUsage =
-    "hierarch sandbox run SCENARIO.yaml [--solver NAME] [--out DIR] [--duration S] [--no-plots] [--no-replay]\n"
+    "hierarch sandbox run SCENARIO.yaml [--solver NAME] [--out DIR] [--duration S] [--set PATH=VALUE]...\n"
+    "                     [--no-plots] [--no-replay]\n"
     "  Runs SCENARIO in closed loop in the Bullet sandbox (docs/sandbox.md): the controller of the\n"
     "  scenario drives the simulated robot by torques each control period, the timeline and state\n"
     "  machine change targets and priorities. Writes DIR/log.csv, DIR/events.csv, DIR/metrics.json,\n"
     "  DIR/scene.json, PNG plots (gnuplot, when installed) and DIR/replay.html, the browser replay\n"
     "  (docs/replay.md; --no-replay: none). DIR defaults to sandbox-out/<scenario name>.\n"
+    "  --set PATH=VALUE (repeatable) replaces a value of the scenario (PATH scenario.<keys>) or of its\n"
+    "  controller (controller.<keys>) before the run; keys and list indices separated by '.', VALUE\n"
+    "  in YAML, e.g. --set controller.solver.ghc.regularization=1e-6 (docs/sandbox.md, \"Sweeps\").\n"
     "  Exit code 0 when every control step was solved, 1 otherwise, 2 on bad input.\n";
 
 int runSandboxRun(const std::vector<std::string>& args) {
-  const CommandLine cl = parseCommandLine(args, {"--no-plots", "--no-replay"}, {"--solver", "--out", "--duration"});
+  const CommandLine cl = parseCommandLine(args, {"--no-plots", "--no-replay"}, {"--solver", "--out", "--duration", "--set"});
   if (cl.positional.size() != 1) throw UsageError("expects exactly one scenario file");
   sandbox::RunOptions options;
   options.solver = cl.option("--solver", "");
@@ -35,6 +40,10 @@ int runSandboxRun(const std::vector<std::string>& args) {
     if (end == text.c_str() || *end != '\0' || !(options.duration > 0.0) || !(options.duration <= sandbox::kMaxScenarioDuration))
       throw UsageError("--duration expects a positive number of seconds up to " +
                        std::to_string(static_cast<int>(sandbox::kMaxScenarioDuration)) + ", got '" + text + "'");
+  }
+  for (const std::string& assignment : cl.values("--set")) {
+    const sandbox::YamlOverride o = sandbox::parseOverrideAssignment(assignment, "--set");
+    sandbox::addOverride(options.overrides, o.path, o.value, o.origin);
   }
   options.plots = !cl.has("--no-plots");
   options.replay = !cl.has("--no-replay");

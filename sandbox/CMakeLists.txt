@@ -11,6 +11,7 @@ add_library(hierarch_sandbox SHARED
   src/spring_table.cpp
   src/simulation_world.cpp
   src/scenario_parser.cpp
+  src/yaml_overrides.cpp
   src/robot_collider.cpp
   src/push_sequence.cpp
   src/lemniscate_trajectory.cpp

@@ -77,7 +77,7 @@ SceneObjectSpec parseObject(const ConfigNode& node) {
   return s;
 }
 
-ConfigNode controllerConfig(const ConfigNode& root, bool gravity) {
+ConfigNode controllerConfig(const ConfigNode& root, bool gravity, const std::vector<YamlOverride>& overrides) {
   const ConfigNode c = root.child("controller", "controller");
   if (!c.valid()) root.fail("missing required key 'controller' (a controller YAML path or an inline mapping)");
   ConfigNode config;
@@ -94,6 +94,7 @@ ConfigNode controllerConfig(const ConfigNode& root, bool gravity) {
   } else {
     root.failAt("controller", "expected a file path or a mapping");
   }
+  for (const YamlOverride& o : overrides) applyOverride(config.yaml(), o, config.file());
   if (!gravity) {
     YAML::Node yaml = config.yaml();
     if (yaml.IsMap() && yaml["robot"].IsMap() && !yaml["robot"]["gravity"].IsDefined()) {
@@ -142,7 +143,7 @@ TrajectorySpec trajectoryOf(const ScenarioEvent& e) {
   return t;
 }
 
-Scenario parseScenario(const ConfigNode& root) try {  // yaml-cpp errors of direct tree walks: file:line
+Scenario parseScenario(const ConfigNode& root, const std::vector<YamlOverride>& controller_overrides) try {  // yaml-cpp errors of direct tree walks: file:line
   if (!root.isMap()) root.fail("a scenario must be a map (controller, duration, gravity, scene, timeline, states)");
   Scenario s;
   s.root = root;
@@ -153,7 +154,7 @@ Scenario parseScenario(const ConfigNode& root) try {  // yaml-cpp errors of dire
     root.failAt("duration", "at most " + fmt(kMaxScenarioDuration) + " s, got " + fmt(s.duration));
   s.gravity = root.get<bool>("gravity", true);
   s.end_stops = root.get<bool>("end_stops", true);
-  s.controller = controllerConfig(root, s.gravity);
+  s.controller = controllerConfig(root, s.gravity, controller_overrides);
   for (const ConfigNode& o : root.sequence("scene", "scene object")) s.scene.push_back(parseObject(o));
   const TaskSequencer::Options options = scenarioSequencerOptions();
   {
@@ -291,6 +292,10 @@ Scenario parseScenario(const ConfigNode& root) try {  // yaml-cpp errors of dire
   throw ConfigNode::yamlError(root.file(), e);
 }
 
-Scenario loadScenario(const std::string& path) { return parseScenario(ConfigNode::loadFile(path)); }
+Scenario loadScenario(const std::string& path, const ScenarioOverrides& overrides) {
+  const ConfigNode root = ConfigNode::loadFile(path);
+  for (const YamlOverride& o : overrides.scenario) applyOverride(root.yaml(), o, path);
+  return parseScenario(root, overrides.controller);
+}
 
 }  // namespace hierarch::sandbox

@@ -209,7 +209,7 @@ class ClosedLoop {
 }  // namespace
 
 RunResult runScenario(const std::string& scenario_path, const RunOptions& options) {
-  Scenario scenario = loadScenario(scenario_path);
+  Scenario scenario = loadScenario(scenario_path, options.overrides);
   if (options.duration > 0.0) scenario.duration = options.duration;
   ControllerOverrides overrides;
   overrides.solver = options.solver;

@@ -14,6 +14,7 @@
 #include "hierarch/sandbox/push_sequence.hpp"
 #include "hierarch/sandbox/robot_collider.hpp"
 #include "hierarch/sandbox/scene_object.hpp"
+#include "hierarch/sandbox/yaml_overrides.hpp"
 
 namespace hierarch::sandbox {
 
@@ -133,7 +134,10 @@ struct Scenario {
 TaskSequencer::Options scenarioSequencerOptions();
 
 /// Throws ConfigError (file:line: what) on any structural mistake.
-Scenario loadScenario(const std::string& path);
-Scenario parseScenario(const ConfigNode& root);
+/// `overrides` (yaml_overrides.hpp) are applied to the parsed trees first:
+/// `scenario.*` to the file's, `controller.*` to its controller's (an
+/// OverrideError when a path does not fit).
+Scenario loadScenario(const std::string& path, const ScenarioOverrides& overrides = {});
+Scenario parseScenario(const ConfigNode& root, const std::vector<YamlOverride>& controller_overrides = {});
 
 }  // namespace hierarch::sandbox

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "hierarch/sandbox/run_metrics.hpp"
+#include "hierarch/sandbox/yaml_overrides.hpp"
 
 namespace hierarch::sandbox {
 
@@ -18,6 +19,8 @@ struct RunOptions {
   double duration = -1.0;   ///< > 0: replaces the scenario's duration.
   bool plots = true;
   bool replay = true;       ///< write DIR/replay.html (when the build has the replay assets)
+  /// `scenario.*` / `controller.*` overrides applied before the run (yaml_overrides.hpp).
+  ScenarioOverrides overrides;
   /// Called about every 1% of the run with (sim time, duration).
   std::function<void(double, double)> progress;
 };
