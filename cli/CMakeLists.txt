@@ -12,7 +12,7 @@ add_executable(hierarch_cli
 set_target_properties(hierarch_cli PROPERTIES OUTPUT_NAME hierarch INSTALL_RPATH "$ORIGIN/../lib")
 target_link_libraries(hierarch_cli PRIVATE hierarch hierarch_warnings)
 if(HIERARCH_BUILD_SANDBOX)
-  target_sources(hierarch_cli PRIVATE model_check_command.cpp sandbox_run_command.cpp replay_command.cpp progress_bar.cpp)
+  target_sources(hierarch_cli PRIVATE model_check_command.cpp sandbox_run_command.cpp sandbox_sweep_command.cpp replay_command.cpp progress_bar.cpp)
   target_link_libraries(hierarch_cli PRIVATE hierarch_sandbox)
 else()
   target_sources(hierarch_cli PRIVATE without_sandbox_commands.cpp)

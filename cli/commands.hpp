@@ -18,12 +18,14 @@ int runModelInfo(const std::vector<std::string>& args);
 int runModelCheck(const std::vector<std::string>& args);
 int runSolve(const std::vector<std::string>& args);
 int runSandboxRun(const std::vector<std::string>& args);
+int runSandboxSweep(const std::vector<std::string>& args);
 int runReplay(const std::vector<std::string>& args);
 
 extern const char* const kModelInfoUsage;
 extern const char* const kModelCheckUsage;
 extern const char* const kSolveUsage;
 extern const char* const kSandboxRunUsage;
+extern const char* const kSandboxSweepUsage;
 extern const char* const kReplayUsage;
 
 }  // namespace hierarch::cli

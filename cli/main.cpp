@@ -21,6 +21,9 @@ const Subcommand kCommands[] = {
      "solve one control instant of a YAML configuration", hierarch::cli::runSolve},
     {"sandbox", "run", hierarch::cli::kSandboxRunUsage,
      "run a scenario in closed loop in the Bullet sandbox (log, metrics, plots, replay page)", hierarch::cli::runSandboxRun},
+    {"sandbox", "sweep", hierarch::cli::kSandboxSweepUsage,
+     "run a scenario over a grid of overrides, several processes at once, into one table of metrics",
+     hierarch::cli::runSandboxSweep},
     {"replay", "", hierarch::cli::kReplayUsage,
      "write the browser replay page of an existing sandbox run", hierarch::cli::runReplay},
 };

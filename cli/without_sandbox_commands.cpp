@@ -1,4 +1,4 @@
-// `model check`, `sandbox run` and `replay` in a build without the Bullet sandbox
+// `model check`, `sandbox run`, `sandbox sweep` and `replay` in a build without the Bullet sandbox
 // (-DHIERARCH_BUILD_SANDBOX=OFF): they say so and exit 2.
 #include <cstdio>
 
@@ -12,6 +12,10 @@ const char* const kModelCheckUsage =
 
 const char* const kSandboxRunUsage =
     "hierarch sandbox run SCENARIO.yaml [--solver NAME] [--out DIR] [--duration S] [--no-plots]\n"
+    "  Not in this build: it has no sandbox (configured with -DHIERARCH_BUILD_SANDBOX=OFF).\n";
+
+const char* const kSandboxSweepUsage =
+    "hierarch sandbox sweep SWEEP.yaml [--jobs N] [--out DIR] [--dry-run]\n"
     "  Not in this build: it has no sandbox (configured with -DHIERARCH_BUILD_SANDBOX=OFF).\n";
 
 const char* const kReplayUsage =
@@ -32,6 +36,7 @@ int withoutSandbox(const char* command) {
 
 int runModelCheck(const std::vector<std::string>&) { return withoutSandbox("model check"); }
 int runSandboxRun(const std::vector<std::string>&) { return withoutSandbox("sandbox run"); }
+int runSandboxSweep(const std::vector<std::string>&) { return withoutSandbox("sandbox sweep"); }
 int runReplay(const std::vector<std::string>&) { return withoutSandbox("replay"); }
 
 }  // namespace hierarch::cli

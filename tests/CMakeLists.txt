@@ -97,6 +97,12 @@ add_dependencies(model_cli_test hierarch_cli)
 hierarch_test(replay_cli_test cli/replay_cli_test.cpp SANDBOX)
 target_compile_definitions(replay_cli_test PRIVATE HIERARCH_CLI="$<TARGET_FILE:hierarch_cli>")
 add_dependencies(replay_cli_test hierarch_cli)
+# `sandbox sweep` and `sandbox run --set` (overrides by path; K1 cut to 0.05-0.1 s).
+hierarch_test(sandbox_sweep_cli_test cli/sandbox_sweep_cli_test.cpp SANDBOX)
+target_compile_definitions(sandbox_sweep_cli_test PRIVATE HIERARCH_CLI="$<TARGET_FILE:hierarch_cli>"
+  HIERARCH_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/sandbox/scenarios")
+add_dependencies(sandbox_sweep_cli_test hierarch_cli hierarch_plugin_tasks hierarch_plugin_constraints
+  hierarch_plugin_solver_ghc hierarch_plugin_solver_hqp)
 
 # Problem formulation: tasks (plugins loaded by the registry at run time).
 hierarch_sdk_test(task_rows_test tasks/task_rows_test.cpp)
