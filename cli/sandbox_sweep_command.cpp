@@ -233,7 +233,8 @@ void checkOverrides(const Sweep& sweep) {
 }
 
 /// The value at a dotted path of metrics.json: keys of objects, indices of
-/// lists, or the `name` of a list element ("phases.2▷1▷3.steady_state_error.elbow").
+/// lists (-1: the last), or the `name` of a list element
+/// ("phases.2▷1▷3.steady_state_error.elbow", "phases.-1.steady_state_error.posture").
 bool metricValue(const YAML::Node& root, const std::string& path, std::string& out) {
   std::vector<YAML::Node> chain{root};
   std::size_t start = 0;
@@ -247,9 +248,13 @@ bool metricValue(const YAML::Node& root, const std::string& path, std::string& o
       chain.push_back(child);
     } else if (node.IsSequence()) {
       bool found = false;
-      const bool digits = !segment.empty() && segment.find_first_not_of("0123456789") == std::string::npos && segment.size() < 10;
-      if (digits && std::stoul(segment) < node.size()) {
-        chain.push_back(node[std::stoul(segment)]);
+      const bool negative = segment.size() > 1 && segment[0] == '-';
+      const std::string digits_part = negative ? segment.substr(1) : segment;
+      const bool digits = !digits_part.empty() && digits_part.size() < 10 &&
+                          digits_part.find_first_not_of("0123456789") == std::string::npos;
+      const std::size_t n = digits ? std::stoul(digits_part) : 0;
+      if (digits && (negative ? n >= 1 && n <= node.size() : n < node.size())) {
+        chain.push_back(node[negative ? node.size() - n : n]);  // -1: the last element
         found = true;
       } else {
         for (const YAML::Node& e : node)

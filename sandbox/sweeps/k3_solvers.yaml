@@ -1,0 +1,25 @@
+# docs/results.md, K3: the errors of tasks 1 / 2 / 3 (end effector, elbow,
+# posture) in each of the five phases, and the integrated jerk, GHC and HQP
+# (k3_ghc_vs_hqp.yaml). Phases by index: the fifth has the same name as the second.
+# Run:  build/bin/hierarch sandbox sweep sandbox/sweeps/k3_solvers.yaml
+scenario: ../scenarios/k3_ghc_vs_hqp.yaml
+grid:
+  controller.solver.type: [ghc, hqp]
+metrics:
+  - phases.0.steady_state_error.end_effector
+  - phases.0.steady_state_error.elbow
+  - phases.0.steady_state_error.posture
+  - phases.1.steady_state_error.end_effector
+  - phases.1.steady_state_error.elbow
+  - phases.1.steady_state_error.posture
+  - phases.2.steady_state_error.end_effector
+  - phases.2.steady_state_error.elbow
+  - phases.2.steady_state_error.posture
+  - phases.3.steady_state_error.end_effector
+  - phases.3.steady_state_error.elbow
+  - phases.3.steady_state_error.posture
+  - phases.4.steady_state_error.end_effector
+  - phases.4.steady_state_error.elbow
+  - phases.4.steady_state_error.posture
+  - integrated_jerk_total
+  - failed_steps

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Regenerates the tables of docs/results.md that come from sweeps: runs each
+# sweep of sandbox/sweeps/ (or the ones named) with `hierarch sandbox sweep`
+# into OUT/<sweep>/ (a directory per case with its command.txt, metrics.json,
+# log.csv; sweep.csv, sweep.md), then writes OUT/tables.md, every sweep's
+# table under its name. Each number of those tables is a metric of a case's
+# metrics.json; the case's command.txt reruns it alone.
+#   sandbox/sweeps/regenerate.sh [OUT] [HIERARCH] [SWEEP.yaml ...]
+# OUT defaults to sandbox-out/sweeps, HIERARCH to build/bin/hierarch; JOBS=N
+# (environment) runs N cases at once (default: each sweep's `jobs:`, 2).
+set -uo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(cd "$here/../.." && pwd)"
+out="${1:-$root/sandbox-out/sweeps}"
+bin="${2:-$root/build/bin/hierarch}"
+shift $(( $# < 2 ? $# : 2 ))
+[[ -x "$bin" ]] || { echo "regenerate.sh: no hierarch binary at $bin (build first)" >&2; exit 2; }
+sweeps=("$@")
+[[ ${#sweeps[@]} -gt 0 ]] || sweeps=("$here"/*.yaml)
+mkdir -p "$out"
+tables="$out/tables.md"
+echo "# Sweep tables ($(date -u +%Y-%m-%dT%H:%MZ), $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo 'no git'))" > "$tables"
+status=0
+for sweep in "${sweeps[@]}"; do
+  name="$(basename "$sweep" .yaml)"
+  jobs=()
+  [[ -n "${JOBS:-}" ]] && jobs=(--jobs "$JOBS")
+  if "$bin" sandbox sweep "$sweep" --out "$out/$name" "${jobs[@]}" > "$out/$name.txt" 2>&1; then
+    echo "ok      $name: $out/$name/sweep.md"
+  else
+    echo "FAILED  $name (a case failed or bad input; see $out/$name.txt)"; status=1
+  fi
+  { echo; echo "## $name"; echo; [[ -f "$out/$name/sweep.md" ]] && cat "$out/$name/sweep.md" || echo "(no table: see $name.txt)"; } >> "$tables"
+done
+echo "tables: $tables"
+exit $status
