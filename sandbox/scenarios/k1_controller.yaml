@@ -70,8 +70,8 @@ solver:
     # end-effector task presses the end effector on the active obstacle row, and
     # the single GHC QP trades the top elbow task against it through the
     # regularisation of [qdd'_k, w]. Measured, elbow error in 2▷1▷3 /
-    # integrated jerk of the whole run (metrics.json): omega_r 0.01 -> 2.8e-3 m
-    # / 106; 1e-4 -> 3.6e-5 m / 715; 1e-6 -> 1.0e-6 m / 5140 (docs/results.md,
-    # "Differences from the paper"): 1e-4 meets the 1e-4 m top-task bound at
-    # the smallest jerk of the three.
+    # integrated jerk of the whole run (metrics.json, sandbox/sweeps/k1_omega_r.yaml):
+    # omega_r 0.01 -> 2.76e-3 m / 2635; 1e-4 -> 3.58e-5 m / 2672; 1e-6 -> 1.05e-6 m
+    # / 6784 (docs/results.md, "Difference from the paper"): 1e-4 is the largest
+    # that meets the 1e-4 m top-task bound, at the smaller jerk of the two that do.
     regularization: 1.0e-4

@@ -170,7 +170,7 @@ TEST(KukaK4, WeightedTopErrorDecreasesAsTheRatioGrows) {
 
 // K2 (GHC paper §V.B): approach, contact, 10 N ramped over 0.5 s. Measured
 // (GHC): contact at 5.62 s, steady force 9.9989 N, rms error 1.0e-3 N from
-// 1 s after the first contact (HQP 1.1e-4); bound 0.05 N = 0.5 % of the
+// 1 s after the first contact (now 1.1e-3 N, HQP 5.4e-5: sandbox/sweeps/k2_solvers.yaml); bound 0.05 N = 0.5 % of the
 // reference, the force is open loop (no measured wrench fed back), so the
 // error is the model mismatch between the controller's point contact at
 // lwr_ee and Bullet's flange-cylinder contact. The horizontal error is the
