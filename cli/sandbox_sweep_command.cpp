@@ -33,8 +33,8 @@ namespace hierarch::cli {
 
 const char* const kSandboxSweepUsage =
     "hierarch sandbox sweep SWEEP.yaml [--jobs N] [--out DIR] [--dry-run]\n"
-    "  Runs the scenario of SWEEP.yaml once per case: the cartesian product of `grid:` (override\n"
-    "  path -> list of values) and `cases:` (a list of override maps), each case a\n"
+    "  Runs the scenario of SWEEP.yaml (or each of a list) once per case: the cartesian product of\n"
+    "  `grid:` (override path -> list of values) and `cases:` (a list of override maps), each case a\n"
     "  `hierarch sandbox run SCENARIO --set PATH=VALUE ... --no-replay` process in DIR/<case>/, up to\n"
     "  N at once (--jobs, else `jobs:`, default 2). Then writes DIR/sweep.csv and DIR/sweep.md: one row\n"
     "  per case, its status, its override values and the `metrics:` of its metrics.json (dotted paths,\n"
@@ -57,6 +57,7 @@ struct Setting {
 
 struct SweepCase {
   std::string name;  ///< its directory in the output
+  std::size_t scenario = 0;  ///< index into Sweep::scenarios
   std::vector<Setting> settings;
   std::vector<std::string> argv;
   // Outcome
@@ -66,7 +67,9 @@ struct SweepCase {
 };
 
 struct Sweep {
-  std::string file, scenario, output;
+  std::string file, output;
+  std::vector<std::string> scenarios;  ///< resolved paths (`scenario:` a path or a list of paths)
+  std::vector<std::string> scenario_labels;  ///< as written in the sweep file
   int jobs = 2;
   bool plots = false;
   std::vector<std::string> metrics;
@@ -152,9 +155,23 @@ Sweep loadSweep(const std::string& path) {
   if (!root.isMap()) root.fail("a sweep must be a map (scenario, grid, cases, metrics, jobs, output)");
   Sweep sweep;
   sweep.file = path;
-  fs::path scenario = root.get<std::string>("scenario");
-  if (scenario.is_relative()) scenario = fs::path(root.directory()) / scenario;
-  sweep.scenario = scenario.lexically_normal().string();
+  const ConfigNode scenario_node = root.child("scenario", "scenario");
+  if (!scenario_node.valid()) root.fail("missing required key 'scenario' (a scenario YAML path, or a list of them)");
+  if (scenario_node.isScalar()) {
+    sweep.scenario_labels.push_back(scenario_node.yaml().Scalar());
+  } else if (scenario_node.isSequence() && scenario_node.yaml().size() > 0) {
+    for (const YAML::Node& n : scenario_node.yaml()) {
+      if (!n.IsScalar()) scenario_node.fail("expected a list of scenario YAML paths");
+      sweep.scenario_labels.push_back(n.Scalar());
+    }
+  } else {
+    root.failAt("scenario", "expected a scenario YAML path (relative to the sweep file) or a non-empty list of them");
+  }
+  for (const std::string& label : sweep.scenario_labels) {
+    fs::path scenario = label;
+    if (scenario.is_relative()) scenario = fs::path(root.directory()) / scenario;
+    sweep.scenarios.push_back(scenario.lexically_normal().string());
+  }
   sweep.jobs = root.boundedInt("jobs", 2, 1, 64);
   sweep.output = root.get<std::string>("output", "");
   sweep.plots = root.get<bool>("plots", false);
@@ -169,9 +186,11 @@ Sweep loadSweep(const std::string& path) {
   const std::vector<std::vector<Setting>> grid = parseGrid(root);
   root.checkNoUnknownKeys();
   if (cases.empty()) cases.push_back({});
+  for (std::size_t k = 0; k < sweep.scenarios.size(); ++k)
   for (const std::vector<Setting>& c : cases)
     for (const std::vector<Setting>& g : grid) {
       SweepCase sc;
+      sc.scenario = k;
       sc.settings = c;
       for (const Setting& s : g) {
         for (const Setting& other : c)
@@ -188,7 +207,9 @@ Sweep loadSweep(const std::string& path) {
     SweepCase& c = sweep.cases[i];
     std::string index = std::to_string(i);
     index.insert(0, static_cast<std::size_t>(width) - std::min<std::size_t>(width, index.size()), '0');
-    const std::string values = slug(c.settings);
+    std::string values = slug(c.settings);
+    if (sweep.scenarios.size() > 1)
+      values = fs::path(sweep.scenarios[c.scenario]).stem().string() + (values.empty() ? "" : "_" + values);
     c.name = values.empty() ? index : index + "_" + values;
     for (const Setting& s : c.settings)
       if (std::find(sweep.columns.begin(), sweep.columns.end(), s.path) == sweep.columns.end())
@@ -209,12 +230,12 @@ void buildCase(const std::string& scenario_path, const sandbox::ScenarioOverride
 /// scenario or the controller does not know, is bad input naming the sweep
 /// file's line; any other problem of an edited case is that case's failure.
 void checkOverrides(const Sweep& sweep) {
-  buildCase(sweep.scenario, {});  // the scenario itself must run
+  for (const std::string& scenario : sweep.scenarios) buildCase(scenario, {});  // each scenario itself must run
   for (const SweepCase& c : sweep.cases) {
     sandbox::ScenarioOverrides overrides;
     for (const Setting& s : c.settings) sandbox::addOverride(overrides, s.path, s.value, s.origin);
     try {
-      buildCase(sweep.scenario, overrides);
+      buildCase(sweep.scenarios[c.scenario], overrides);
     } catch (const sandbox::OverrideError&) {
       throw;
     } catch (const ConfigError& e) {
@@ -363,6 +384,13 @@ void runCases(Sweep& sweep, const fs::path& out, int jobs) {
   }
 }
 
+/// "scenario `a.yaml`" or "scenarios `a.yaml`, `b.yaml`".
+std::string scenarioList(const Sweep& sweep) {
+  std::string out = sweep.scenarios.size() > 1 ? "scenarios " : "scenario ";
+  for (std::size_t i = 0; i < sweep.scenarios.size(); ++i) out += (i ? ", `" : "`") + sweep.scenarios[i] + "`";
+  return out;
+}
+
 std::string csvField(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
   std::string out = "\"";
@@ -395,12 +423,14 @@ std::string valueOf(const SweepCase& c, const std::string& path) {
 
 void writeTables(const Sweep& sweep, const fs::path& out) {
   std::ofstream csv(out / "sweep.csv");
-  csv << "case,status";
+  const bool many = sweep.scenarios.size() > 1;
+  csv << "case,status" << (many ? ",scenario" : "");
   for (const std::string& p : sweep.columns) csv << "," << csvField(p);
   for (const std::string& m : sweep.metrics) csv << "," << csvField(m);
   csv << ",message,command\n";
   for (const SweepCase& c : sweep.cases) {
     csv << csvField(c.name) << "," << csvField(c.status);
+    if (many) csv << "," << csvField(sweep.scenario_labels[c.scenario]);
     for (const std::string& p : sweep.columns) csv << "," << csvField(valueOf(c, p));
     for (const std::string& m : c.metrics) csv << "," << csvField(m);
     csv << "," << csvField(c.message) << "," << csvField(commandText(c.argv)) << "\n";
@@ -409,19 +439,20 @@ void writeTables(const Sweep& sweep, const fs::path& out) {
   bool any_message = false;
   for (const SweepCase& c : sweep.cases) any_message = any_message || !c.message.empty();
   std::ofstream md(out / "sweep.md");
-  md << "`hierarch sandbox sweep " << sweep.file << "` (scenario `" << sweep.scenario << "`, " << sweep.cases.size()
+  md << "`hierarch sandbox sweep " << sweep.file << "` (" << scenarioList(sweep) << ", " << sweep.cases.size()
      << " cases; each case's command in " << (out / "<case>" / "command.txt").string() << "):\n\n";
-  md << "| case | status |";
+  md << "| case | status |" << (many ? " scenario |" : "");
   for (const std::string& p : sweep.columns) md << " `" << mdCell(p) << "` |";
   for (const std::string& m : sweep.metrics) md << " `" << mdCell(m) << "` |";
   if (any_message) md << " message |";
-  md << "\n|---|---|";
+  md << "\n|---|---|" << (many ? "---|" : "");
   for (std::size_t i = 0; i < sweep.columns.size(); ++i) md << "---|";
   for (std::size_t i = 0; i < sweep.metrics.size(); ++i) md << "---:|";
   if (any_message) md << "---|";
   md << "\n";
   for (const SweepCase& c : sweep.cases) {
     md << "| " << mdCell(c.name) << " | " << mdCell(c.status) << " |";
+    if (many) md << " " << mdCell(sweep.scenario_labels[c.scenario]) << " |";
     for (const std::string& p : sweep.columns) md << " " << mdCell(valueOf(c, p)) << " |";
     for (const std::string& m : c.metrics) md << " " << mdCell(shortNumber(m)) << " |";
     if (any_message) md << " " << mdCell(c.message) << " |";
@@ -446,7 +477,7 @@ int runSandboxSweep(const std::vector<std::string>& args) {
   fs::path self = fs::read_symlink("/proc/self/exe", ec);
   if (ec) throw std::runtime_error("cannot find the hierarch executable (/proc/self/exe): " + ec.message());
   for (SweepCase& c : sweep.cases) {
-    c.argv = {self.string(), "sandbox", "run", sweep.scenario, "--out", (out / c.name).string(), "--no-replay"};
+    c.argv = {self.string(), "sandbox", "run", sweep.scenarios[c.scenario], "--out", (out / c.name).string(), "--no-replay"};
     if (!sweep.plots) c.argv.push_back("--no-plots");
     for (const Setting& s : c.settings) {
       c.argv.push_back("--set");
@@ -454,13 +485,13 @@ int runSandboxSweep(const std::vector<std::string>& args) {
     }
   }
   if (cl.has("--dry-run")) {
-    std::printf("%zu cases of %s:\n", sweep.cases.size(), sweep.scenario.c_str());
+    std::printf("%zu cases of %s:\n", sweep.cases.size(), scenarioList(sweep).c_str());
     for (const SweepCase& c : sweep.cases) std::printf("  %s: %s\n", c.name.c_str(), commandText(c.argv).c_str());
     return 0;
   }
   fs::create_directories(out);
   std::printf("sweep %s: %zu cases of %s, %d at once, into %s\n", sweep.file.c_str(), sweep.cases.size(),
-              sweep.scenario.c_str(), jobs, out.string().c_str());
+              scenarioList(sweep).c_str(), jobs, out.string().c_str());
   std::fflush(stdout);
   runCases(sweep, out, jobs);
   writeTables(sweep, out);

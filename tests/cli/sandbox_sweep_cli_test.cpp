@@ -99,6 +99,25 @@ TEST(SandboxSweepCli, AGridOfTwoByTwoRunsInTwoProcessesIntoOneTable) {
   EXPECT_NE(readFile(dir / "out" / rows[2][0] / "command.txt").find("--set controller.solver.type=hqp"), std::string::npos);
 }
 
+TEST(SandboxSweepCli, AListOfScenariosIsTheOutermostAxis) {
+  const fs::path dir = freshDirectory("scenarios");
+  std::ofstream(dir / "sweep.yaml") << "scenario: [" << kK1 << ", " << HIERARCH_SCENARIOS_DIR << "/k3_ghc_vs_hqp.yaml]\n"
+                                    << "grid: {scenario.duration: [0.02, 0.03]}\n"
+                                    << "metrics: [scenario, sim_time]\n";
+  const CliRun r = runCli("sandbox sweep " + (dir / "sweep.yaml").string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto rows = readCsv(dir / "out" / "sweep.csv");
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[0][2], "scenario");
+  const char* names[] = {"k1_priority_switching", "k1_priority_switching", "k3_ghc_vs_hqp", "k3_ghc_vs_hqp"};
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(rows[i + 1][1], "ok");
+    EXPECT_NE(rows[i + 1][2].find(names[i]), std::string::npos) << rows[i + 1][2];
+    EXPECT_EQ(rows[i + 1][4], names[i]);  // metrics.json's own `scenario`
+    EXPECT_EQ(rows[i + 1][0].substr(4, std::string(names[i]).size()), names[i]);
+  }
+}
+
 TEST(SandboxSweepCli, AnOverridePathThatDoesNotExistIsAnErrorNamingItAndItsLine) {
   const fs::path dir = freshDirectory("bad_path");
   std::ofstream(dir / "sweep.yaml") << "scenario: " << kK1 << "\n"
