@@ -202,14 +202,21 @@ Sweep loadSweep(const std::string& path) {
       sweep.cases.push_back(sc);
     }
   if (sweep.cases.size() > 10000) root.fail("more than 10000 cases (" + std::to_string(sweep.cases.size()) + ")");
+  // A scenario's part of its cases' names: the file stem, with its directory
+  // when two scenarios share a stem (h1.yaml, icub/h1.yaml: h1, icub_h1).
+  std::vector<std::string> stems, scenario_names;
+  for (const std::string& p : sweep.scenarios) stems.push_back(fs::path(p).stem().string());
+  for (std::size_t i = 0; i < stems.size(); ++i)
+    scenario_names.push_back(std::count(stems.begin(), stems.end(), stems[i]) > 1
+                                 ? fs::path(sweep.scenarios[i]).parent_path().filename().string() + "_" + stems[i]
+                                 : stems[i]);
   const int width = std::max<int>(3, static_cast<int>(std::to_string(sweep.cases.size() - 1).size()));
   for (std::size_t i = 0; i < sweep.cases.size(); ++i) {
     SweepCase& c = sweep.cases[i];
     std::string index = std::to_string(i);
     index.insert(0, static_cast<std::size_t>(width) - std::min<std::size_t>(width, index.size()), '0');
     std::string values = slug(c.settings);
-    if (sweep.scenarios.size() > 1)
-      values = fs::path(sweep.scenarios[c.scenario]).stem().string() + (values.empty() ? "" : "_" + values);
+    if (sweep.scenarios.size() > 1) values = scenario_names[c.scenario] + (values.empty() ? "" : "_" + values);
     c.name = values.empty() ? index : index + "_" + values;
     for (const Setting& s : c.settings)
       if (std::find(sweep.columns.begin(), sweep.columns.end(), s.path) == sweep.columns.end())

@@ -25,11 +25,12 @@ for sweep in "${sweeps[@]}"; do
   name="$(basename "$sweep" .yaml)"
   jobs=()
   [[ -n "${JOBS:-}" ]] && jobs=(--jobs "$JOBS")
-  if "$bin" sandbox sweep "$sweep" --out "$out/$name" "${jobs[@]}" > "$out/$name.txt" 2>&1; then
-    echo "ok      $name: $out/$name/sweep.md"
-  else
-    echo "FAILED  $name (a case failed or bad input; see $out/$name.txt)"; status=1
-  fi
+  "$bin" sandbox sweep "$sweep" --out "$out/$name" "${jobs[@]}" > "$out/$name.txt" 2>&1
+  case $? in
+    0) echo "ok      $name: $out/$name/sweep.md" ;;
+    1) echo "ok      $name: $out/$name/sweep.md (some cases not ok: see their status; some sweeps expect it)" ;;
+    *) echo "FAILED  $name (bad input or no table; see $out/$name.txt)"; status=1 ;;
+  esac
   { echo; echo "## $name"; echo; [[ -f "$out/$name/sweep.md" ]] && cat "$out/$name/sweep.md" || echo "(no table: see $name.txt)"; } >> "$tables"
 done
 echo "tables: $tables"
