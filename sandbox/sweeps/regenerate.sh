@@ -4,7 +4,8 @@
 # into OUT/<sweep>/ (a directory per case with its command.txt, metrics.json,
 # log.csv; sweep.csv, sweep.md), then writes OUT/tables.md, every sweep's
 # table under its name. Each number of those tables is a metric of a case's
-# metrics.json; the case's command.txt reruns it alone.
+# metrics.json (the case's command.txt reruns it alone), but for the H1 rows of
+# h1_contact_windows.py, computed from the H1 runs' log.csv and events.csv.
 #   sandbox/sweeps/regenerate.sh [OUT] [HIERARCH] [SWEEP.yaml ...]
 # OUT defaults to sandbox-out/sweeps, HIERARCH to build/bin/hierarch; JOBS=N
 # (environment) runs N cases at once (default: each sweep's `jobs:`, 2).
@@ -32,6 +33,11 @@ for sweep in "${sweeps[@]}"; do
     *) echo "FAILED  $name (bad input or no table; see $out/$name.txt)"; status=1 ;;
   esac
   { echo; echo "## $name"; echo; [[ -f "$out/$name/sweep.md" ]] && cat "$out/$name/sweep.md" || echo "(no table: see $name.txt)"; } >> "$tables"
+  # H1: the rows metrics.json has no key for, from the runs' log.csv and events.csv.
+  if [[ "$name" == h1_quasistatic || "$name" == h1_icub_quasistatic ]] && compgen -G "$out/$name/0*/log.csv" > /dev/null; then
+    { echo; echo "\`sandbox/sweeps/h1_contact_windows.py $out/$name/0*\`:"; echo;
+      python3 "$here/h1_contact_windows.py" "$out/$name"/0*/; } >> "$tables" || status=1
+  fi
 done
 echo "tables: $tables"
 exit $status

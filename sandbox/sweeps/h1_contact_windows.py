@@ -1,0 +1,77 @@
+#!/usr/bin/env python3
+"""The two H1 rows of docs/results.md that metrics.json has no key for, from a run's log.csv and
+events.csv: for each entry into a contact state `<hand>_contact` (rh, lh; events.csv "state
+'rh_contact'"), over the force the force task is fed (log.csv `force_<hand>_force`: Bullet's
+hand-table normal force, low-passed), its maximum over the whole contact state (until the next
+state), and its mean |F - TARGET| over the first 0.5 s from the entry into the state.
+
+  sandbox/sweeps/h1_contact_windows.py RUN_DIR [RUN_DIR ...] [--target 30] [--window 0.5]
+
+RUN_DIR: a `hierarch sandbox run --out` directory, e.g. a case of h1_quasistatic.yaml
+(sandbox-out/sweeps/h1_quasistatic/000_h1_table_push_t008). Prints one markdown row per run.
+"""
+import argparse
+import csv
+import math
+import os
+import re
+import sys
+
+
+def contact_states(events_csv):
+    """[(hand, t_enter, t_leave)] in time order; t_leave: the next state's entry or the end."""
+    entries = []
+    end = math.inf
+    with open(events_csv, newline="") as f:
+        for row in csv.DictReader(f):
+            t = float(row["time"])
+            m = re.fullmatch(r"state '(\w+)'", row["event"])
+            if m:
+                entries.append((m.group(1), t))
+            elif row["event"] == "end":
+                end = t
+    out = []
+    for i, (state, t) in enumerate(entries):
+        m = re.fullmatch(r"(rh|lh)_contact", state)
+        if m:
+            out.append((m.group(1), t, entries[i + 1][1] if i + 1 < len(entries) else end))
+    return out
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("runs", nargs="+")
+    parser.add_argument("--target", type=float, default=30.0, help="the force set value (N), default 30")
+    parser.add_argument("--window", type=float, default=0.5, help="the window from each contact state's entry (s)")
+    args = parser.parse_args()
+    print(f"| run | contacts (hand @ entry s) | max force over each contact state (N) | mean \\|F − {args.target:g}\\| over the first {args.window:g} s (N) |")
+    print("|---|---|---|---|")
+    status = 0
+    for run in args.runs:
+        try:
+            contacts = contact_states(os.path.join(run, "events.csv"))
+            columns = {f"force_{h}_force" for h, _, _ in contacts}
+            series = {c: [] for c in columns}
+            with open(os.path.join(run, "log.csv"), newline="") as f:
+                for row in csv.DictReader(f):
+                    t = float(row["time"])
+                    for c in columns:
+                        series[c].append((t, float(row[c])))
+        except (OSError, KeyError, ValueError) as e:
+            print(f"h1_contact_windows.py: {run}: {e}", file=sys.stderr)
+            status = 2
+            continue
+        maxima, means, names = [], [], []
+        for hand, t0, t1 in contacts:
+            s = series[f"force_{hand}_force"]
+            inside = [x for t, x in s if t0 <= t < t1 and math.isfinite(x)]
+            window = [abs(x - args.target) for t, x in s if t0 <= t < t0 + args.window and math.isfinite(x)]
+            names.append(f"{hand} @ {t0:g}")
+            maxima.append(f"{max(inside):.1f}" if inside else "—")
+            means.append(f"{sum(window) / len(window):.1f}" if window else "—")
+        print(f"| {os.path.basename(os.path.normpath(run))} | {', '.join(names)} | {', '.join(maxima)} | {', '.join(means)} |")
+    return status
+
+
+if __name__ == "__main__":
+    sys.exit(main())
