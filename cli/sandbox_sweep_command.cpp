@@ -369,9 +369,18 @@ void runCases(Sweep& sweep, const fs::path& out, int jobs) {
       fs::remove_all(dir);  // no stale metrics.json of an earlier sweep
       fs::create_directories(dir);
       std::ofstream(dir / "command.txt") << commandText(c.argv) << "\n";
-      running[spawnCase(c, dir)] = {next, std::chrono::steady_clock::now()};
+      try {
+        running[spawnCase(c, dir)] = {next, std::chrono::steady_clock::now()};
+      } catch (const std::runtime_error& e) {  // a row of the table, as any failed case
+        c.status = "error";
+        c.message = e.what();
+        c.metrics.assign(sweep.metrics.size(), "");
+        ++done;
+        std::printf("[%zu/%zu] %s: %s: %s\n", done, sweep.cases.size(), c.name.c_str(), c.status.c_str(), e.what());
+      }
       ++next;
     }
+    if (running.empty()) continue;
     int wait_status = 0;
     const pid_t pid = waitpid(-1, &wait_status, 0);
     if (pid < 0) {
@@ -428,6 +437,8 @@ std::string valueOf(const SweepCase& c, const std::string& path) {
   return "";
 }
 
+std::string metricOf(const SweepCase& c, std::size_t i) { return i < c.metrics.size() ? c.metrics[i] : ""; }
+
 void writeTables(const Sweep& sweep, const fs::path& out) {
   std::ofstream csv(out / "sweep.csv");
   const bool many = sweep.scenarios.size() > 1;
@@ -439,7 +450,7 @@ void writeTables(const Sweep& sweep, const fs::path& out) {
     csv << csvField(c.name) << "," << csvField(c.status);
     if (many) csv << "," << csvField(sweep.scenario_labels[c.scenario]);
     for (const std::string& p : sweep.columns) csv << "," << csvField(valueOf(c, p));
-    for (const std::string& m : c.metrics) csv << "," << csvField(m);
+    for (std::size_t i = 0; i < sweep.metrics.size(); ++i) csv << "," << csvField(metricOf(c, i));
     csv << "," << csvField(c.message) << "," << csvField(commandText(c.argv)) << "\n";
   }
 
@@ -461,7 +472,7 @@ void writeTables(const Sweep& sweep, const fs::path& out) {
     md << "| " << mdCell(c.name) << " | " << mdCell(c.status) << " |";
     if (many) md << " " << mdCell(sweep.scenario_labels[c.scenario]) << " |";
     for (const std::string& p : sweep.columns) md << " " << mdCell(valueOf(c, p)) << " |";
-    for (const std::string& m : c.metrics) md << " " << mdCell(shortNumber(m)) << " |";
+    for (std::size_t i = 0; i < sweep.metrics.size(); ++i) md << " " << mdCell(shortNumber(metricOf(c, i))) << " |";
     if (any_message) md << " " << mdCell(c.message) << " |";
     md << "\n";
   }
