@@ -52,7 +52,7 @@ int ReplayResult::maxIterations() const {
 
 ReplayResult replayController(const std::string& scenario_path, const ControllerInputTape& tape,
                               const ReplayOptions& options) {
-  const Scenario scenario = loadScenario(scenario_path);
+  const Scenario scenario = loadScenario(scenario_path, options.overrides);
   ControllerOverrides overrides;
   overrides.solver = options.solver;
   const std::unique_ptr<Controller> controller = Controller::fromConfig(scenario.controller, overrides);

@@ -12,11 +12,13 @@
 #include <vector>
 
 #include "hierarch/sandbox/controller_input_tape.hpp"
+#include "hierarch/sandbox/yaml_overrides.hpp"
 
 namespace hierarch::sandbox {
 
 struct ReplayOptions {
   std::string solver;  ///< Override the controller's solver.type, as RunOptions::solver ("" = keep).
+  ScenarioOverrides overrides;  ///< The run's RunOptions::overrides (a replay must pose the run's problems).
 };
 
 struct ReplayResult {
