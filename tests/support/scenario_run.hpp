@@ -1,8 +1,10 @@
 #pragma once
 // Runs a shipped scenario (sandbox/scenarios/NAME.yaml, NAME may be in a
 // subfolder, e.g. "icub/h2a_com_sinusoid") for the sandbox tests: no plots, a
-// given duration, outputs in the temporary directory. And the skip of the
+// given duration, outputs in the temporary directory (one per test). And the skip of the
 // scenarios on the real iCub when ../shared/models is absent.
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <string>
 
@@ -15,7 +17,10 @@ inline sandbox::RunResult runShippedScenario(const std::string& scenario, double
   sandbox::RunOptions options;
   options.plots = false;
   options.duration = duration;
+  // One directory per test: ctest runs tests of the same scenario at once.
+  const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
   std::string out = "hierarch_" + scenario;
+  if (test != nullptr) out += std::string("_") + test->test_suite_name() + "_" + test->name();
   for (char& c : out)
     if (c == '/') c = '_';
   options.out_dir = (std::filesystem::temp_directory_path() / out).string();
