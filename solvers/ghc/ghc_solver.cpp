@@ -52,6 +52,7 @@
 #include "priority_matrix.hpp"
 #include "task_priorities.hpp"
 #include "hierarch/problem/hierarchy_solver.hpp"
+#include "hierarch/qp/least_squares_term.hpp"
 #include "hierarch/registry/plugin_api.hpp"
 
 namespace hierarch {
@@ -348,16 +349,10 @@ class GhcSolver final : public HierarchySolver {
     } else {
       rewrite(W_x_.topRows(m), na_ + nw_, Wz);
     }
-    // Only the columns the rows touch (a contact's force set-point: its wrench
-    // variables alone): a product over all of z would cost nz^2 m and fill H.
-    int c0 = 0, c1 = nz;
-    while (c0 < nz && Wz.col(c0).isZero(0.0)) ++c0;
-    while (c1 > c0 && Wz.col(c1 - 1).isZero(0.0)) --c1;
-    if (c1 == c0) return;
-    written_spans_.push_back({&problem, c0, c1 - c0});
-    const auto Ws = Wz.middleCols(c0, c1 - c0);
-    problem.H.block(c0, c0, c1 - c0, c1 - c0).noalias() += (2.0 * weight) * Ws.transpose() * Ws;
-    problem.g.segment(c0, c1 - c0).noalias() -= (2.0 * weight) * Ws.transpose() * w_b_.head(m);
+    // Over the columns the rows touch (a contact's force set-point: its wrench
+    // variables alone), not all of z.
+    const ColumnSpan span = addLeastSquaresTerm(problem.H, problem.g, Wz, w_b_.head(m), weight);
+    if (span.size > 0) written_spans_.push_back({&problem, static_cast<int>(span.begin), static_cast<int>(span.size)});
   }
 
   // H is zero outside what the solves write: its diagonal, the qdd' blocks and

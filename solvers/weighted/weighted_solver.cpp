@@ -6,6 +6,7 @@
 // YAML (block solver.weighted): regularization: w_r (default 1e-6, > 0).
 // The top-level `levels` are not used (a warning says so).
 #include "hierarch/problem/hierarchy_solver.hpp"
+#include "hierarch/qp/least_squares_term.hpp"
 #include "hierarch/registry/plugin_api.hpp"
 
 namespace hierarch {
@@ -44,8 +45,7 @@ class WeightedSolver final : public HierarchySolver {
     for (const Task* t : tasks) {
       const double w = t->weight();
       if (w == 0.0) continue;
-      problem_.H.noalias() += (2.0 * w) * t->matrix().transpose() * t->matrix();
-      problem_.g.noalias() -= (2.0 * w) * t->matrix().transpose() * t->vector();
+      addLeastSquaresTerm(problem_.H, problem_.g, t->matrix(), t->vector(), w);
     }
     int eq = 0, in = 0;
     for (const Constraint* c : constraints) {
