@@ -369,16 +369,25 @@ class GhcSolver final : public HierarchySolver {
   template <typename In, typename Out>
   void rewrite(const In& C, int rest, Out&& A) const {
     if (C.rows() == 0) return;
-    const auto Cq = C.leftCols(nv_);
-    for (int k = 0; k < nt_; ++k) {
-      if (motion_[k] < 0) continue;
-      auto block = A.middleCols(motion_[k] * nv_, nv_);
-      if (rep_[k] != k)
-        block.setZero();  // shares its level's variable
-      else if (projectors_.isIdentity(k))
-        block = Cq;
-      else
-        block.noalias() = Cq * projectors_.P(k);
+    // Runs of rows with and without an acceleration part (friction cones and
+    // CoP rows act on the wrenches alone): only the former pay the products.
+    const int rows = static_cast<int>(C.rows());
+    for (int r0 = 0; r0 < rows;) {
+      const bool zero = C.row(r0).head(nv_).isZero(0.0);
+      int r1 = r0 + 1;
+      while (r1 < rows && C.row(r1).head(nv_).isZero(0.0) == zero) ++r1;
+      const auto Cq = C.block(r0, 0, r1 - r0, nv_);
+      for (int k = 0; k < nt_; ++k) {
+        if (motion_[k] < 0) continue;
+        auto block = A.block(r0, motion_[k] * nv_, r1 - r0, nv_);
+        if (zero || rep_[k] != k)
+          block.setZero();  // no acceleration part, or shares its level's variable
+        else if (projectors_.isIdentity(k))
+          block = Cq;
+        else
+          block.noalias() = Cq * projectors_.P(k);
+      }
+      r0 = r1;
     }
     A.rightCols(rest) = C.rightCols(rest);
   }

@@ -456,6 +456,19 @@ bool ActiveSetQp::factorise() {
   return true;
 }
 
+// 1/2 x^T H x + g^T x over H's profile (upper triangle, as factorised):
+// x^T H x = sum_j H_jj x_j^2 + 2 sum_j x_j sum_{f_j <= i < j} H_ij x_i.
+double ActiveSetQp::profileObjective(const Eigen::VectorXd& x) const {
+  const Eigen::MatrixXd& H = p_->H;
+  double value = 0.0;
+  for (int j = 0; j < n_; ++j) {
+    const int f = first_[j];
+    const double off = j > f ? H.col(j).segment(f, j - f).dot(x.segment(f, j - f)) : 0.0;
+    value += x(j) * (0.5 * H(j, j) * x(j) + off + p_->g(j));
+  }
+  return value;
+}
+
 QpStatus ActiveSetQp::solve(const QpProblem& problem, QpResult& result) {
   result.iterations = 0;
   result.objective = 0.0;
@@ -483,7 +496,7 @@ QpStatus ActiveSetQp::solve(const QpProblem& problem, QpResult& result) {
   const auto finish = [&](QpStatus status, const char* message) {
     result.status = status;
     result.iterations = iterations_;
-    result.objective = qpObjective(problem, result.x);
+    result.objective = profileObjective(result.x);
     if (message == nullptr)
       result.message.clear();
     else

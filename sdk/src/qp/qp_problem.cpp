@@ -67,19 +67,23 @@ std::string dims(Eigen::Index rows, Eigen::Index cols) {
 }
 
 // Whether |H(i, j) - H(j, i)| <= tolerance everywhere; (i, j) of the first
-// pair that is not. Tile by tile, so that the column-major reads of one tile
-// and the transposed reads of its mirror stay in cache.
+// pair that is not. Tile by tile (vectorised block differences), so that the
+// column-major reads of one tile and the transposed reads of its mirror stay
+// in cache; a tile pair that fails is then searched entry by entry.
 bool isSymmetric(const Eigen::MatrixXd& H, double tolerance, Eigen::Index& bad_i, Eigen::Index& bad_j) {
   constexpr Eigen::Index kTile = 32;
   const Eigen::Index n = H.rows();
   for (Eigen::Index tj = 0; tj < n; tj += kTile)
     for (Eigen::Index ti = tj; ti < n; ti += kTile) {
-      const Eigen::Index j_end = std::min(tj + kTile, n), i_end = std::min(ti + kTile, n);
-      for (Eigen::Index j = tj; j < j_end; ++j)
-        for (Eigen::Index i = std::max(ti, j + 1); i < i_end; ++i)
-          if (std::abs(H(i, j) - H(j, i)) > tolerance) {
-            bad_i = i;
-            bad_j = j;
+      const Eigen::Index rows = std::min(kTile, n - ti), cols = std::min(kTile, n - tj);
+      const auto lower = H.block(ti, tj, rows, cols);
+      const auto upper = H.block(tj, ti, cols, rows);
+      if ((lower - upper.transpose()).cwiseAbs().maxCoeff() <= tolerance) continue;
+      for (Eigen::Index j = 0; j < cols; ++j)
+        for (Eigen::Index i = 0; i < rows; ++i)
+          if (std::abs(lower(i, j) - upper(j, i)) > tolerance) {
+            bad_i = ti + i;
+            bad_j = tj + j;
             return false;
           }
     }

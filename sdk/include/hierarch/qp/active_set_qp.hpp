@@ -72,6 +72,7 @@ class ActiveSetQp : public QpBackend {
   void dropFromFactorisation(int position);
   int mostViolated(bool warm_only);
   bool factorise();
+  double profileObjective(const Eigen::VectorXd& x) const;
 
   // Capacities set by reserve().
   int cap_n_ = -1, cap_eq_ = -1, cap_in_ = -1;
