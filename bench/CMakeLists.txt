@@ -1,7 +1,9 @@
 add_executable(hierarch_bench model_benchmarks.cpp qp_benchmarks.cpp solver_benchmarks.cpp)
 set_target_properties(hierarch_bench PROPERTIES OUTPUT_NAME hierarch-bench)
 target_link_libraries(hierarch_bench PRIVATE hierarch benchmark::benchmark benchmark::benchmark_main hierarch_warnings)
-target_compile_definitions(hierarch_bench PRIVATE HIERARCH_MODELS_DIR="${PROJECT_SOURCE_DIR}/sandbox/models")
+get_filename_component(HIERARCH_BENCH_SHARED_MODELS_DIR ${PROJECT_SOURCE_DIR}/../shared/models ABSOLUTE)
+target_compile_definitions(hierarch_bench PRIVATE HIERARCH_MODELS_DIR="${PROJECT_SOURCE_DIR}/sandbox/models"
+  HIERARCH_SHARED_MODELS_DIR="${HIERARCH_BENCH_SHARED_MODELS_DIR}")
 # QP benchmarks: the random-QP generator of the tests; the plugin backends at run time.
 target_include_directories(hierarch_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(hierarch_bench hierarch_plugin_qp_ipopt hierarch_plugin_qp_nlopt)

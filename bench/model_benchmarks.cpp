@@ -1,10 +1,13 @@
 // Rigid-body algorithms on the project's models, named Algorithm/robot. Run:
 //   build/bin/hierarch-bench --benchmark_repetitions=10
 //     --benchmark_report_aggregates_only=true --benchmark_format=json
-// Models are read from sandbox/models, or from $HIERARCH_MODELS_DIR.
+// Models are read from sandbox/models, or from $HIERARCH_MODELS_DIR. The iCub
+// rows (the real robot iCubGenova04, ../shared/models/icub_genova04) are
+// registered only when that file is present.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <random>
 
 #include "hierarch/model.hpp"
@@ -14,25 +17,31 @@ namespace {
 
 struct Robot {
   const char* name;
+  std::string urdf;
   std::vector<const char*> frames;  ///< The six operational frames of a control problem.
 };
 
+std::string projectModel(const std::string& name) {
+  const char* dir = std::getenv("HIERARCH_MODELS_DIR");
+  return std::string(dir != nullptr ? dir : HIERARCH_MODELS_DIR) + "/" + name + ".urdf";
+}
+
+const std::vector<const char*> kHumanoidFrames = {"l_hand", "r_hand", "l_sole", "r_sole", "head", "l_forearm"};
+
 const Robot kRobots[] = {
-    {"kuka_lwr4", {"lwr_ee", "lwr_elbow", "lwr_link_2", "lwr_link_4", "lwr_link_6", "lwr_link_7"}},
-    {"humanoid32", {"l_hand", "r_hand", "l_sole", "r_sole", "head", "l_forearm"}},
+    {"kuka_lwr4", projectModel("kuka_lwr4"),
+     {"lwr_ee", "lwr_elbow", "lwr_link_2", "lwr_link_4", "lwr_link_6", "lwr_link_7"}},
+    {"humanoid32", projectModel("humanoid32"), kHumanoidFrames},
+    {"iCub", HIERARCH_SHARED_MODELS_DIR "/icub_genova04/model.urdf", kHumanoidFrames},
 };
 
 struct Workspace {
-  explicit Workspace(const Robot& robot) : model(load(robot.name)), data(model), jacobian(6, model.nv) {
+  explicit Workspace(const Robot& robot) : model(buildModelFromUrdfFile(robot.urdf)), data(model), jacobian(6, model.nv) {
     std::mt19937 rng(42);
     q = randomConfiguration(model, rng);
     v = VectorX::Constant(model.nv, 0.4);
     a = VectorX::Constant(model.nv, -0.3);
     for (const char* f : robot.frames) frames.push_back(model.frameIndex(f));
-  }
-  static Model load(const std::string& name) {
-    const char* dir = std::getenv("HIERARCH_MODELS_DIR");
-    return buildModelFromUrdfFile(std::string(dir != nullptr ? dir : HIERARCH_MODELS_DIR) + "/" + name + ".urdf");
   }
   Model model;
   Data data;
@@ -90,6 +99,7 @@ void BM_CrbaRneaSixJacobians(benchmark::State& state, const Robot& robot) {
 
 int registerAll() {
   for (const Robot& r : kRobots) {
+    if (!std::filesystem::exists(r.urdf)) continue;
     const std::string n = r.name;
     benchmark::RegisterBenchmark(("CRBA/" + n).c_str(), BM_Crba, r);
     benchmark::RegisterBenchmark(("RNEA/" + n).c_str(), BM_Rnea, r);
