@@ -67,6 +67,8 @@ hierarch_sdk_test(declared_frames_test problem/declared_frames_test.cpp)
 hierarch_test(configuration_test model/configuration_test.cpp)
 hierarch_test(dynamics_identities_test model/dynamics_identities_test.cpp)
 hierarch_test(bullet_oracle_test model/bullet_oracle_test.cpp SANDBOX)
+# Issue 17: A_G from the composite-inertia pass.
+hierarch_test(centroidal_map_test model/centroidal_map_test.cpp)
 
 # Allocation-counting tests: the counter interposes malloc for the whole
 # executable, so each has its own main (no gtest_main).

@@ -30,6 +30,15 @@ std::vector<ModelFile> sharedModels() {
   return out;
 }
 
+std::vector<ModelFile> everyModel() {
+  std::vector<ModelFile> out = {{"three_link", testDataFile("three_link.urdf")}};
+  for (const ModelFile& m : projectModels()) out.push_back(m);
+  const std::vector<ModelFile> shared = sharedModels();
+  out.insert(out.end(), shared.begin(), shared.end());
+  if (shared.empty()) out.push_back({"icub_genova04", ""});
+  return out;
+}
+
 std::string testDataFile(const std::string& name) { return std::string(HIERARCH_TEST_DATA_DIR) + "/" + name; }
 
 }  // namespace hierarch::test

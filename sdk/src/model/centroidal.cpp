@@ -1,6 +1,6 @@
 #include "hierarch/model/centroidal.hpp"
 
-#include "hierarch/model/frame_jacobian.hpp"
+#include "composite_inertia.hpp"
 
 namespace hierarch {
 namespace {
@@ -27,20 +27,16 @@ Vector3 worldCenterOfMass(const Model& model, const Data& data) {
 }  // namespace
 
 const Matrix6X& centroidalMomentumMatrix(const Model& model, Data& data, ConstVectorRef q) {
-  computeJointJacobians(model, data, q);
-  for (int i = 0; i < model.numBodies(); ++i)
-    data.composite_world[i] = model.bodies[i].inertia.expressedIn(data.oMi[i]);
-  for (int i = model.numBodies() - 1; i > 0; --i)
-    data.composite_world[model.bodies[i].parent] += data.composite_world[i];
-  data.com = data.composite_world[0].com;
+  // The composite-inertia pass of the CRBA without the joint-space part:
+  // body poses, world motion subspaces and subtree inertias at the origin.
+  detail::updateWorldCompositeInertias(model, data, q);
+  data.com = data.composite_world[0].com();
   // Column k of A at the world origin is the momentum of the subtree that joint
   // coordinate k moves rigidly: composite inertia times the joint's motion.
   for (int i = 0; i < model.numBodies(); ++i) {
     const Body& b = model.bodies[i];
-    for (int k = 0; k < b.nv; ++k) {
-      const int col = b.idx_v + k;
+    for (int col = b.idx_v; col < b.idx_v + b.nv; ++col)
       data.Ag.col(col) = shiftForceTo(data.composite_world[i] * data.J.col(col), data.com);
-    }
   }
   return data.Ag;
 }

@@ -1,37 +1,34 @@
 #include "hierarch/model/frame_jacobian.hpp"
 
-#include "joint_motion.hpp"
+#include "body_placements.hpp"
 
 namespace hierarch {
 
 void computeJointJacobians(const Model& model, Data& data, ConstVectorRef q) {
-  forwardKinematics(model, data, q);
-  for (int i = 0; i < model.numBodies(); ++i) {
-    const Body& b = model.bodies[i];
-    for (int k = 0; k < b.nv; ++k)
-      data.J.col(b.idx_v + k) = data.oMi[i].actMotion(detail::motionSubspaceColumn(b, k));
-  }
+  for (int i = 0; i < model.numBodies(); ++i) detail::placeBody(model, data, q, i);
+  for (int i = 0; i < model.numBodies(); ++i) detail::updateWorldMotionSubspace(model, data, i);
 }
 
 void frameJacobian(const Model& model, const Data& data, int frame, ReferenceFrame ref,
                    Eigen::Ref<Matrix6X> J) {
   J.setZero();
-  const Transform& oMf = data.oMf[frame];
-  const Vector3& p = oMf.translation;
-  const Matrix3& r = oMf.rotation;
-  for (int i = model.frames[frame].body; i >= 0; i = model.bodies[i].parent) {
-    const Body& b = model.bodies[i];
-    for (int k = 0; k < b.nv; ++k) {
-      const int col = b.idx_v + k;
-      const Vector3 w = data.J.col(col).tail<3>();
-      const Vector3 v = data.J.col(col).head<3>() + w.cross(p);  // velocity of the frame origin
-      if (ref == ReferenceFrame::LocalWorldAligned) {
-        J.col(col).head<3>() = v;
-        J.col(col).tail<3>() = w;
-      } else {
-        J.col(col).head<3>().noalias() = r.transpose() * v;
-        J.col(col).tail<3>().noalias() = r.transpose() * w;
-      }
+  // The frame's pose from its body's, one composition (data.oMf is not read:
+  // computeJointJacobians does not update the frames).
+  const Frame& fr = model.frames[frame];
+  const Transform& oMi = data.oMi[fr.body];
+  const Vector3 p = oMi.actPoint(fr.placement.translation);
+  const bool local = ref == ReferenceFrame::Local;
+  const Matrix3 rt = local ? Matrix3((oMi.rotation * fr.placement.rotation).transpose()) : Matrix3();
+  // The coordinates that move the frame: its body's and their ancestors'.
+  for (int col = data.last_dof[fr.body]; col >= 0; col = data.parent_dof[col]) {
+    const Vector3 w = data.J.col(col).tail<3>();
+    const Vector3 v = data.J.col(col).head<3>() + w.cross(p);  // velocity of the frame origin
+    if (local) {
+      J.col(col).head<3>().noalias() = rt * v;
+      J.col(col).tail<3>().noalias() = rt * w;
+    } else {
+      J.col(col).head<3>() = v;
+      J.col(col).tail<3>() = w;
     }
   }
 }

@@ -2,6 +2,7 @@
 // Internal: how each joint type moves its body. S is the motion subspace in
 // the body frame: revolute [0; axis], prismatic [axis; 0], free flyer I6.
 #include <Eigen/Geometry>
+#include <cmath>
 
 #include "hierarch/model/kinematics.hpp"
 
@@ -82,12 +83,46 @@ inline double projectOnMotionSubspace(const Body& body, int k, const Vector6& fo
   }
 }
 
-/// liMi of every body (poses relative to the parent), all that CRBA and RNEA
-/// need: cheaper than forward kinematics, which also makes world poses.
-inline void updateJointPlacements(const Model& model, Data& data, ConstVectorRef q) {
-  for (int i = 0; i < model.numBodies(); ++i) {
-    const Body& b = model.bodies[i];
-    data.liMi[i] = b.placement * jointTransform(b, q);
+/// base * Rot(axis, angle). About a coordinate axis +-e_a, the usual URDF
+/// case, only two columns of base turn: col_i = c b_i + s b_j, col_j = -s b_i
+/// + c b_j with (a, i, j) cyclic; any other axis takes the full product.
+[[gnu::always_inline]] inline Matrix3 rotatedAboutAxis(const Matrix3& base, const Vector3& axis, double angle) {
+  int a = -1;
+  if (axis.y() == 0.0 && axis.z() == 0.0)
+    a = 0;
+  else if (axis.x() == 0.0 && axis.z() == 0.0)
+    a = 1;
+  else if (axis.x() == 0.0 && axis.y() == 0.0)
+    a = 2;
+  if (a < 0) return base * Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+  const double signed_angle = axis[a] > 0.0 ? angle : -angle;
+  const double c = std::cos(signed_angle);
+  const double s = std::sin(signed_angle);
+  const int i = (a + 1) % 3;
+  const int j = (a + 2) % 3;
+  Matrix3 out;
+  out.col(a) = base.col(a);
+  out.col(i) = c * base.col(i) + s * base.col(j);
+  out.col(j) = c * base.col(j) - s * base.col(i);
+  return out;
+}
+
+/// liMi = placement * jointTransform, composed for each joint type without
+/// multiplying by the identity parts of the joint transform.
+inline Transform jointPlacement(const Body& body, ConstVectorRef q) {
+  switch (body.joint) {
+    case JointType::Revolute:
+      return Transform(rotatedAboutAxis(body.placement.rotation, body.axis, q[body.idx_q]),
+                       body.placement.translation);
+    case JointType::Prismatic:
+      return Transform(body.placement.rotation,
+                       body.placement.translation + body.placement.rotation * (body.axis * q[body.idx_q]));
+    case JointType::Root:
+    case JointType::Fixed:
+      return body.placement;
+    case JointType::FreeFlyer:
+    default:
+      return body.placement * jointTransform(body, q);
   }
 }
 

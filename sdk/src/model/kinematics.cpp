@@ -1,20 +1,13 @@
 #include "hierarch/model/kinematics.hpp"
 
-#include "joint_motion.hpp"
+#include "body_placements.hpp"
 
 namespace hierarch {
 namespace {
 
 void updatePlacements(const Model& model, Data& data, ConstVectorRef q) {
-  for (int i = 0; i < model.numBodies(); ++i) {
-    const Body& b = model.bodies[i];
-    data.liMi[i] = b.placement * detail::jointTransform(b, q);
-    data.oMi[i] = b.parent < 0 ? data.liMi[i] : data.oMi[b.parent] * data.liMi[i];
-  }
-  for (int k = 0; k < model.numFrames(); ++k) {
-    const Frame& fr = model.frames[k];
-    data.oMf[k] = data.oMi[fr.body] * fr.placement;
-  }
+  detail::updateBodyPlacements(model, data, q);
+  detail::updateFramePlacements(model, data);
 }
 
 }  // namespace

@@ -9,11 +9,11 @@ namespace {
 /// their flag is off (their argument is then not read).
 void newtonEuler(const Model& model, Data& data, ConstVectorRef q, ConstVectorRef v, bool with_v,
                  ConstVectorRef a, bool with_a, Eigen::Ref<VectorX> out) {
-  detail::updateJointPlacements(model, data, q);
   Vector6 world_acc = Vector6::Zero();
   world_acc.head<3>() = -model.gravity;  // gravity as an upward acceleration of the world
   for (int i = 0; i < model.numBodies(); ++i) {
     const Body& b = model.bodies[i];
+    data.liMi[i] = detail::jointPlacement(b, q);
     const Vector6 vj = with_v ? detail::jointMotion(b, v) : Vector6::Zero();
     const Vector6 aj = with_a ? detail::jointMotion(b, a) : Vector6::Zero();
     if (b.parent >= 0) {

@@ -5,7 +5,8 @@
 
 namespace hierarch {
 
-/// A_G (6 x nv) into data.Ag; also updates data.com and data.J.
+/// A_G (6 x nv) into data.Ag; also updates data.com, data.oMi, data.J and
+/// data.composite_world (not the frames).
 const Matrix6X& centroidalMomentumMatrix(const Model& model, Data& data, ConstVectorRef q);
 
 /// h_G = A_G v.

@@ -18,7 +18,8 @@ struct SpatialInertia {
   static SpatialInertia Zero() { return SpatialInertia(); }
 
   /// Momentum I * m of a body moving with motion vector m (same frame).
-  Vector6 operator*(const Vector6& m) const {
+  /// Always inlined: the RNEA and the ABA call it twice per body.
+  [[gnu::always_inline]] inline Vector6 operator*(const Vector6& m) const {
     Vector6 h;
     const auto v = m.head<3>();
     const auto w = m.tail<3>();
