@@ -10,6 +10,7 @@ add_library(hierarch SHARED
   src/model/crba.cpp
   src/model/rnea.cpp
   src/model/forward_dynamics.cpp
+  src/model/mass_matrix_ltl.cpp
   src/model/center_of_mass.cpp
   src/model/centroidal.cpp
   src/model/kinetic_energy.cpp

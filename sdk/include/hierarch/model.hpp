@@ -10,6 +10,7 @@
 #include "hierarch/model/frame_jacobian.hpp"
 #include "hierarch/model/kinematics.hpp"
 #include "hierarch/model/kinetic_energy.hpp"
+#include "hierarch/model/mass_matrix_ltl.hpp"
 #include "hierarch/model/model.hpp"
 #include "hierarch/model/model_error.hpp"
 #include "hierarch/model/rnea.hpp"

@@ -1,6 +1,7 @@
 #include "hierarch/model/forward_dynamics.hpp"
 
 #include "hierarch/model/crba.hpp"
+#include "hierarch/model/mass_matrix_ltl.hpp"
 #include "hierarch/model/rnea.hpp"
 
 namespace hierarch {
@@ -9,13 +10,12 @@ bool forwardDynamics(const Model& model, Data& data, ConstVectorRef q, ConstVect
                      ConstVectorRef tau) {
   crba(model, data, q);
   nonLinearEffects(model, data, q, v);
-  data.M_llt.compute(data.M);
-  if (data.M_llt.info() != Eigen::Success) {
+  if (!factorizeMassMatrixLtl(data)) {
     data.ddq.setZero();
     return false;
   }
   data.ddq = tau - data.nle;
-  data.M_llt.solveInPlace(data.ddq);
+  solveMassMatrixLtl(data, data.ddq);
   return true;
 }
 
