@@ -11,6 +11,7 @@ add_library(hierarch SHARED
   src/model/rnea.cpp
   src/model/forward_dynamics.cpp
   src/model/mass_matrix_ltl.cpp
+  src/model/articulated_body.cpp
   src/model/center_of_mass.cpp
   src/model/centroidal.cpp
   src/model/kinetic_energy.cpp

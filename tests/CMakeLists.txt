@@ -67,8 +67,9 @@ hierarch_sdk_test(declared_frames_test problem/declared_frames_test.cpp)
 hierarch_test(configuration_test model/configuration_test.cpp)
 hierarch_test(dynamics_identities_test model/dynamics_identities_test.cpp)
 hierarch_test(bullet_oracle_test model/bullet_oracle_test.cpp SANDBOX)
-# Issue 17: the LTL factorisation against dense LLT (and the upper-triangle
-# CRBA it reads), A_G from the composite-inertia pass.
+# Issue 17: ABA against the CRBA route, the LTL factorisation against dense LLT
+# (and the upper-triangle CRBA it reads), A_G from the composite-inertia pass.
+hierarch_test(articulated_body_test model/articulated_body_test.cpp)
 hierarch_test(mass_matrix_ltl_test model/mass_matrix_ltl_test.cpp)
 hierarch_test(centroidal_map_test model/centroidal_map_test.cpp)
 

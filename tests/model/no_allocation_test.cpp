@@ -32,6 +32,7 @@ void runEveryAlgorithm(const Model& model, Data& data, const VectorX& q, const V
   sink += nonLinearEffects(model, data, q, v)[0];
   sink += generalizedGravity(model, data, q)[0];
   sink += forwardDynamics(model, data, q, v, a) ? data.ddq[0] : 0.0;
+  sink += articulatedBodyForwardDynamics(model, data, q, v, a) ? data.ddq[0] : 0.0;
   sink += crbaUpperTriangle(model, data, q)(0, 0);
   sink += factorizeMassMatrixLtl(data) ? data.M_ltl(0, 0) : 0.0;
   solveMassMatrixLtl(data, data.rhs);

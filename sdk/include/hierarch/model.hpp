@@ -1,6 +1,7 @@
 #pragma once
 // Umbrella header of the rigid-body layer.
 #include "hierarch/model/add_frame.hpp"
+#include "hierarch/model/articulated_body.hpp"
 #include "hierarch/model/center_of_mass.hpp"
 #include "hierarch/model/centroidal.hpp"
 #include "hierarch/model/configuration.hpp"
