@@ -78,10 +78,47 @@ void BM_CentroidalMap(benchmark::State& state, const Robot& robot) {
   for (auto _ : state) benchmark::DoNotOptimize(centroidalMomentumMatrix(w.model, w.data, w.q).data());
 }
 
+/// CRBA + RNEA + the LTL factorisation (before issue #17: a dense LLT).
 void BM_ForwardDynamics(benchmark::State& state, const Robot& robot) {
   Workspace w(robot);
   for (auto _ : state) {
     forwardDynamics(w.model, w.data, w.q, w.v, w.a);
+    benchmark::DoNotOptimize(w.data.ddq.data());
+  }
+}
+
+void BM_CrbaUpperTriangle(benchmark::State& state, const Robot& robot) {
+  Workspace w(robot);
+  for (auto _ : state) benchmark::DoNotOptimize(crbaUpperTriangle(w.model, w.data, w.q).data());
+}
+
+void BM_ArticulatedBody(benchmark::State& state, const Robot& robot) {
+  Workspace w(robot);
+  for (auto _ : state) {
+    articulatedBodyForwardDynamics(w.model, w.data, w.q, w.v, w.a);
+    benchmark::DoNotOptimize(w.data.ddq.data());
+  }
+}
+
+/// Factorise M and solve one right-hand side: the sparse LTL against Eigen's dense LLT.
+void BM_MassMatrixLtl(benchmark::State& state, const Robot& robot) {
+  Workspace w(robot);
+  crba(w.model, w.data, w.q);
+  for (auto _ : state) {
+    factorizeMassMatrixLtl(w.data);
+    w.data.ddq = w.a;
+    solveMassMatrixLtl(w.data, w.data.ddq);
+    benchmark::DoNotOptimize(w.data.ddq.data());
+  }
+}
+
+void BM_MassMatrixDenseLlt(benchmark::State& state, const Robot& robot) {
+  Workspace w(robot);
+  crba(w.model, w.data, w.q);
+  for (auto _ : state) {
+    w.data.M_llt.compute(w.data.M);
+    w.data.ddq = w.a;
+    w.data.M_llt.solveInPlace(w.data.ddq);
     benchmark::DoNotOptimize(w.data.ddq.data());
   }
 }
@@ -107,6 +144,10 @@ int registerAll() {
     benchmark::RegisterBenchmark(("CentroidalMap/" + n).c_str(), BM_CentroidalMap, r);
     benchmark::RegisterBenchmark(("ForwardDynamics/" + n).c_str(), BM_ForwardDynamics, r);
     benchmark::RegisterBenchmark(("CRBA+RNEA+6Jacobians/" + n).c_str(), BM_CrbaRneaSixJacobians, r);
+    benchmark::RegisterBenchmark(("CRBAUpperTriangle/" + n).c_str(), BM_CrbaUpperTriangle, r);
+    benchmark::RegisterBenchmark(("ABA/" + n).c_str(), BM_ArticulatedBody, r);
+    benchmark::RegisterBenchmark(("MassMatrixLTL/" + n).c_str(), BM_MassMatrixLtl, r);
+    benchmark::RegisterBenchmark(("MassMatrixDenseLLT/" + n).c_str(), BM_MassMatrixDenseLlt, r);
   }
   return 0;
 }
