@@ -7,7 +7,7 @@
 namespace hierarch::detail {
 
 /// liMi and oMi of body i, its parent's oMi being up to date.
-inline void placeBody(const Model& model, Data& data, ConstVectorRef q, int i) {
+[[gnu::always_inline]] inline void placeBody(const Model& model, Data& data, ConstVectorRef q, int i) {
   const Body& b = model.bodies[i];
   data.liMi[i] = jointPlacement(b, q);
   if (b.parent < 0)
@@ -30,7 +30,7 @@ inline void updateFramePlacements(const Model& model, Data& data) {
 
 /// The columns of data.J of body i from its pose data.oMi[i]: column k is
 /// oMi.actMotion(S_k), written for each joint type without the zeros of S.
-inline void updateWorldMotionSubspace(const Model& model, Data& data, int i) {
+[[gnu::always_inline]] inline void updateWorldMotionSubspace(const Model& model, Data& data, int i) {
   const Body& b = model.bodies[i];
   const Transform& x = data.oMi[i];
   switch (b.joint) {

@@ -109,7 +109,7 @@ inline double projectOnMotionSubspace(const Body& body, int k, const Vector6& fo
 
 /// liMi = placement * jointTransform, composed for each joint type without
 /// multiplying by the identity parts of the joint transform.
-inline Transform jointPlacement(const Body& body, ConstVectorRef q) {
+[[gnu::always_inline]] inline Transform jointPlacement(const Body& body, ConstVectorRef q) {
   switch (body.joint) {
     case JointType::Revolute:
       return Transform(rotatedAboutAxis(body.placement.rotation, body.axis, q[body.idx_q]),
