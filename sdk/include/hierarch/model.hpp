@@ -1,6 +1,7 @@
 #pragma once
 // Umbrella header of the rigid-body layer.
 #include "hierarch/model/add_frame.hpp"
+#include "hierarch/model/articulated_body.hpp"
 #include "hierarch/model/center_of_mass.hpp"
 #include "hierarch/model/centroidal.hpp"
 #include "hierarch/model/configuration.hpp"
@@ -10,6 +11,7 @@
 #include "hierarch/model/frame_jacobian.hpp"
 #include "hierarch/model/kinematics.hpp"
 #include "hierarch/model/kinetic_energy.hpp"
+#include "hierarch/model/mass_matrix_ltl.hpp"
 #include "hierarch/model/model.hpp"
 #include "hierarch/model/model_error.hpp"
 #include "hierarch/model/rnea.hpp"
