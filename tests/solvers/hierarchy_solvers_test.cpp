@@ -418,10 +418,14 @@ std::vector<double> cascadeResiduals(Controller& c, QpBackend& qp, const std::ve
       const QpStatus status = qp.solve(p, r);
       // Ipopt stops with Search_Direction_Becomes_Too_Small, or fails its
       // restoration phase, when it cannot improve any further in double
-      // precision (once or twice in 50 humanoid problems): the point is kept
-      // when it is feasible to 1e-9 (the comparisons below then judge it).
+      // precision (once or twice in 50 humanoid problems), and on the last
+      // level (H = 2e-12 I on the free directions: nearly semi-definite) it
+      // may run out of iterations while creeping along them (once in 50 KUKA
+      // problems): the point is kept when it is feasible to 1e-9 (the
+      // comparisons below then judge it).
       const bool stalled = r.message.find("Search_Direction_Becomes_Too_Small") != std::string::npos ||
-                           r.message.find("Restoration_Failed") != std::string::npos;
+                           r.message.find("Restoration_Failed") != std::string::npos ||
+                           r.message.find("Maximum_Iterations_Exceeded") != std::string::npos;
       const bool converged = status == QpStatus::Optimal || (stalled && qpConstraintViolation(p, r.x) <= 1e-9);
       EXPECT_TRUE(converged) << "level " << l << ": " << r.message << ", violation " << qpConstraintViolation(p, r.x);
       x += N * r.x.head(nn);
