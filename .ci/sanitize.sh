@@ -6,7 +6,9 @@
 # the command line: the readers, the setters, the solvers on a fixed base, the
 # plugin registry, the URDF builder, the task and constraint rows and the
 # seeded mutation test of configurations, states and URDFs. Neither the sandbox nor the benchmarks are
-# built. Exit code: non-zero on any failure or sanitizer report.
+# built. Leaks allocated inside urdfdom (its parser on some malformed URDFs)
+# are suppressed (.ci/lsan-suppressions.txt); every other leak fails the job.
+# Exit code: non-zero on any failure or sanitizer report.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="$root/build-asan"
@@ -28,5 +30,6 @@ cmake --build "$build" -j "$jobs" --target hierarch_sdk_tests
 
 cd "$build"
 export ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1"
+export LSAN_OPTIONS="suppressions=$root/.ci/lsan-suppressions.txt:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 ctest --output-on-failure -j "$jobs" --timeout 300 -L sdk
