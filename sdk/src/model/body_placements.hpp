@@ -49,4 +49,12 @@ inline void updateFramePlacements(const Model& model, Data& data) {
   }
 }
 
+/// Body poses (liMi, oMi) and the world motion subspaces (data.J) of q, in two
+/// passes (fusing them measured slower): what computeJointJacobians, the CRBA
+/// and A_G start from.
+inline void updateBodiesAndMotionSubspaces(const Model& model, Data& data, ConstVectorRef q) {
+  updateBodyPlacements(model, data, q);
+  for (int i = 0; i < model.numBodies(); ++i) updateWorldMotionSubspace(model, data, i);
+}
+
 }  // namespace hierarch::detail

@@ -11,8 +11,7 @@ namespace hierarch::detail {
 /// inertias (data.composite_world) of q. Separate loops: fusing them into one
 /// pass from the root measured slower (hierarch-bench CRBA, CentroidalMap).
 inline void updateWorldCompositeInertias(const Model& model, Data& data, ConstVectorRef q) {
-  for (int i = 0; i < model.numBodies(); ++i) placeBody(model, data, q, i);
-  for (int i = 0; i < model.numBodies(); ++i) updateWorldMotionSubspace(model, data, i);
+  updateBodiesAndMotionSubspaces(model, data, q);
   for (int i = 0; i < model.numBodies(); ++i)
     data.composite_world[i] = OriginInertia::of(model.bodies[i].inertia, data.oMi[i]);
   for (int i = model.numBodies() - 1; i > 0; --i)

@@ -5,8 +5,7 @@
 namespace hierarch {
 
 void computeJointJacobians(const Model& model, Data& data, ConstVectorRef q) {
-  for (int i = 0; i < model.numBodies(); ++i) detail::placeBody(model, data, q, i);
-  for (int i = 0; i < model.numBodies(); ++i) detail::updateWorldMotionSubspace(model, data, i);
+  detail::updateBodiesAndMotionSubspaces(model, data, q);
 }
 
 void frameJacobian(const Model& model, const Data& data, int frame, ReferenceFrame ref,
