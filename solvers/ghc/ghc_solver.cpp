@@ -356,13 +356,13 @@ class GhcSolver final : public HierarchySolver {
   }
 
   // H is zero outside what the solves write: its diagonal, the qdd' blocks and
-  // the wrench tasks' spans. Clearing those alone, not all of H (nz^2 doubles,
-  // 0.6 MB on H1's humanoid, a tenth of the step's time).
+  // the wrench tasks' spans. The blocks and spans are cleared here and the
+  // diagonal is rewritten whole by the regularisations, instead of clearing
+  // all of H (nz^2 doubles, 0.6 MB on H1's humanoid) every step.
   void clearObjective(QpProblem& problem) {
     for (const WrittenSpan& w : written_spans_) w.problem->H.block(w.begin, w.begin, w.size, w.size).setZero();
     written_spans_.clear();
     for (int m = 0; m < nm_; ++m) problem.H.block(m * nv_, m * nv_, nv_, nv_).setZero();
-    problem.H.diagonal().setZero();
   }
 
   // rows [a_q | a_rest] over [qdd | rest]  ->  [a_q P_1 | ... | a_q P_m | a_rest] over z
