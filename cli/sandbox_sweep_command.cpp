@@ -77,11 +77,6 @@ struct Sweep {
   std::vector<SweepCase> cases;
 };
 
-std::string lineOf(const std::string& file, const YAML::Node& node) {
-  const YAML::Mark mark = node.Mark();
-  return mark.line >= 0 ? file + ":" + std::to_string(mark.line + 1) : file;
-}
-
 /// Shell quoting for command.txt and the command column.
 std::string shellQuoted(const std::string& s) {
   if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-+=./:,@%") ==
@@ -117,7 +112,8 @@ std::vector<std::vector<Setting>> parseCases(const ConfigNode& root) {
   for (const ConfigNode& c : root.sequence("cases", "case")) {
     if (!c.isMap()) c.fail("a case must be a map from override path to value (e.g. {controller.solver.type: hqp})");
     std::vector<Setting> settings;
-    for (const auto& [path, value] : c.entries()) settings.push_back({path, value.yaml(), lineOf(root.file(), value.yaml())});
+    for (const auto& [path, value] : c.entries())
+      settings.push_back({path, value.yaml(), sandbox::yamlNodeLocation(root.file(), value.yaml())});
     out.push_back(settings);
   }
   return out;
@@ -133,7 +129,7 @@ std::vector<std::vector<Setting>> parseGrid(const ConfigNode& root) {
       if (!values.isSequence() || values.yaml().size() == 0)
         values.fail("grid '" + path + "': expected a non-empty list of values, e.g. [0.01, 1e-4]");
       std::vector<Setting> axis;
-      for (const YAML::Node& v : values.yaml()) axis.push_back({path, v, lineOf(root.file(), v)});
+      for (const YAML::Node& v : values.yaml()) axis.push_back({path, v, sandbox::yamlNodeLocation(root.file(), v)});
       axes.push_back(axis);
     }
   }

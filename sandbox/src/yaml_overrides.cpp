@@ -17,12 +17,6 @@ bool startsWith(const std::string& s, const std::string& prefix) { return s.rfin
   throw OverrideError((o.origin.empty() ? std::string() : o.origin + ": ") + "override '" + o.path + "': " + what);
 }
 
-/// "file:line" of a node of the overridden document.
-std::string at(const std::string& file, const YAML::Node& node) {
-  const YAML::Mark mark = node.Mark();
-  return mark.line >= 0 ? file + ":" + std::to_string(mark.line + 1) : file;
-}
-
 std::string kindOf(const YAML::Node& node) {
   switch (node.Type()) {
     case YAML::NodeType::Map: return "a map";
@@ -65,6 +59,11 @@ std::string joined(const std::vector<std::string>& items) {
 }
 
 }  // namespace
+
+std::string yamlNodeLocation(const std::string& file, const YAML::Node& node) {
+  const YAML::Mark mark = node.Mark();
+  return mark.line >= 0 ? file + ":" + std::to_string(mark.line + 1) : file;
+}
 
 std::vector<std::string> overridePathSegments(const std::string& path) {
   const std::string rest = startsWith(path, kScenarioPrefix)     ? path.substr(std::string(kScenarioPrefix).size())
@@ -122,12 +121,13 @@ void applyOverride(YAML::Node root, const YamlOverride& o, const std::string& fi
       if (!child.IsDefined()) {
         if (!last) {
           const std::vector<std::string> keys = keysOf(node);
-          fail(o, "no key '" + segment + "' in '" + walked + "' (" + at(file, node) + ")" +
+          fail(o, "no key '" + segment + "' in '" + walked + "' (" + yamlNodeLocation(file, node) + ")" +
                       closestNameSuffix(segment, keys) + "; its keys: " + (keys.empty() ? "none" : joined(keys)) +
                       " (only the last segment may be a new key)");
         }
       } else if (last && child.IsMap() && !o.value.IsMap()) {
-        fail(o, "'" + walked + "." + segment + "' (" + at(file, child) + ") is a map (keys " + joined(keysOf(child)) +
+        fail(o, "'" + walked + "." + segment + "' (" + yamlNodeLocation(file, child) + ") is a map (keys " +
+                    joined(keysOf(child)) +
                     "); give the path of one of its values, or a map");
       }
       if (last) {
@@ -140,11 +140,12 @@ void applyOverride(YAML::Node root, const YamlOverride& o, const std::string& fi
       const bool digits = !segment.empty() && segment.size() < 10 &&
                           std::all_of(segment.begin(), segment.end(), [](unsigned char c) { return std::isdigit(c); });
       if (!digits)
-        fail(o, "'" + walked + "' (" + at(file, node) + ") is " + kindOf(node) + ": '" + segment +
+        fail(o, "'" + walked + "' (" + yamlNodeLocation(file, node) + ") is " + kindOf(node) + ": '" + segment +
                     "' is not a list index (0, 1, ...)");
       const std::size_t index = std::stoul(segment);
       if (index >= node.size())
-        fail(o, "index " + segment + " is out of range: '" + walked + "' (" + at(file, node) + ") is " + kindOf(node));
+        fail(o, "index " + segment + " is out of range: '" + walked + "' (" + yamlNodeLocation(file, node) +
+                    ") is " + kindOf(node));
       if (last) {
         YAML::Node parent = node;
         parent[index] = unmarkedCopy(o.value);
@@ -152,7 +153,8 @@ void applyOverride(YAML::Node root, const YamlOverride& o, const std::string& fi
       }
       chain.push_back(node[index]);
     } else {
-      fail(o, "'" + walked + "' (" + at(file, node) + ") is " + kindOf(node) + ", it has no '" + segment + "'");
+      fail(o, "'" + walked + "' (" + yamlNodeLocation(file, node) + ") is " + kindOf(node) + ", it has no '" +
+                  segment + "'");
     }
     walked += "." + segment;
   }

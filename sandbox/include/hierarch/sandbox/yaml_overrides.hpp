@@ -56,6 +56,9 @@ std::vector<std::string> overridePathSegments(const std::string& path);
 /// list index is not a number or out of range, or the path goes through a scalar.
 void applyOverride(YAML::Node root, const YamlOverride& override_, const std::string& file);
 
+/// "file:line" of a node of a document of `file` ("file" when it has no mark).
+std::string yamlNodeLocation(const std::string& file, const YAML::Node& node);
+
 /// The value as one line of YAML (flow style), for tables and command lines.
 std::string overrideValueText(const YAML::Node& value);
 
