@@ -66,12 +66,10 @@ levels: [[elbow], [end_effector], [posture]]
 solver:
   type: ghc
   ghc:
-    # omega_r = 1e-4, not the GHC paper's 0.01: in phase 2▷1▷3 the lower
-    # end-effector task presses the end effector on the active obstacle row, and
-    # the single GHC QP trades the top elbow task against it through the
-    # regularisation of [qdd'_k, w]. Measured, elbow error in 2▷1▷3 /
-    # integrated jerk of the whole run (metrics.json, sandbox/sweeps/k1_omega_r.yaml):
-    # omega_r 0.01 -> 2.76e-3 m / 2635; 1e-4 -> 3.58e-5 m / 2672; 1e-6 -> 1.05e-6 m
-    # / 6784 (docs/results.md, "Difference from the paper"): 1e-4 is the largest
-    # that meets the 1e-4 m top-task bound, at the smaller jerk of the two that do.
-    regularization: 1.0e-4
+    # The GHC paper's omega_r = 0.01. In phase 2▷1▷3 the lower end-effector
+    # task presses the end effector on the active obstacle row; the strict
+    # cascade (under_active_bounds: strict, the default) keeps that from
+    # trading the top elbow task's objective (docs/solvers.md, ghc). With the
+    # paper's single QP (under_active_bounds: paper) omega_r had to be 1e-4
+    # (sandbox/sweeps/k1_omega_r.yaml, docs/results.md K1).
+    regularization: 0.01

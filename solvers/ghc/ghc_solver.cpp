@@ -44,12 +44,16 @@
 //   regularization: w_r > 0, default 1e-6
 //   epsilon:        Gram-Schmidt tolerance, default 1e-9
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
+#include "filtered_regularization.hpp"
 #include "generalized_projector.hpp"
 #include "ghc_settings.hpp"
 #include "priority_matrix.hpp"
+#include "strict_cascade.hpp"
+#include "strict_stages.hpp"
 #include "task_priorities.hpp"
 #include "hierarch/problem/hierarchy_solver.hpp"
 #include "hierarch/qp/least_squares_term.hpp"
@@ -67,6 +71,9 @@ class GhcSolver final : public HierarchySolver {
         na_(setup.layout.numActuated()),
         nw_(setup.layout.numWrenches()),
         nx_(setup.layout.size()),
+        strict_under_bounds_(readUnderActiveBounds(setup.config)),
+        filtered_(readRegularizationProfile(setup.config)),
+        filter_singular_value_(setup.config.get<double>("filter_singular_value", 0.01)),
         make_qp_(setup.make_qp) {
     qp_ = make_qp_();
   }
@@ -122,6 +129,20 @@ class GhcSolver final : public HierarchySolver {
     W_z_ = Eigen::MatrixXd::Zero(wr, full_.numVariables());
     w_b_ = Eigen::VectorXd::Zero(wr);
     qp_->reserve(full_.numVariables(), n_eq_, n_in_);
+    row_block_.assign(rows, -1);
+    stages_.resize(nm_);
+    leader_.assign(nm_, -1);
+    task_block_.assign(nt_, -1);
+    for (int k = 0; k < nt_; ++k)
+      if (motion_[k] >= 0) {
+        task_block_[k] = motion_[rep_[k]];
+        if (rep_[k] == k) leader_[motion_[k]] = k;
+      }
+    filter_.configure(nv_, rows);
+    if (strict_under_bounds_) {
+      full_cascade_.configure(nv_, nm_, rows, full_, make_qp_());
+      reduced_cascade_.configure(nv_, nm_, rows, reduced_, make_qp_());
+    }
     written_spans_.clear();
     written_spans_.reserve(static_cast<std::size_t>(nt_));
     configured_ = nt_ > 0;
@@ -169,7 +190,9 @@ class GhcSolver final : public HierarchySolver {
       if (motion_[k] >= 0) {
         const int o = motion_[rep_[k]] * nv_;
         const double e = group_size_[rep_[k]] > 1 ? 1.0 - priorities_.value(k, k) : 1.0;
-        if (!(e > 0.0)) continue;
+        const int block = e > 0.0 ? motion_[rep_[k]] : -1;
+        std::fill_n(row_block_.begin() + projectors_.offset(k), t.dimension(), block);
+        if (block < 0) continue;
         const auto Aq = t.matrix().leftCols(nv_);
         H.block(o, o, nv_, nv_).noalias() += (2.0 * e) * Aq.transpose() * Aq;
         g.segment(o, nv_).noalias() -= (2.0 * e) * Aq.transpose() * t.vector();
@@ -177,6 +200,7 @@ class GhcSolver final : public HierarchySolver {
         addWrenchTask(t, eliminate, problem);
       }
     }
+    if (filtered_) filterSeenDirections(tasks, H);
 
     // --- Constraints, rewritten on qdd = sum P_k qdd'_k --------------------------
     if (eliminate) {
@@ -193,12 +217,13 @@ class GhcSolver final : public HierarchySolver {
     out.status = toSolveStatus(status);
     out.iterations = result.iterations;
     out.message = status == QpStatus::Optimal ? "" : toString(status);
+    const Eigen::VectorXd& z = status == QpStatus::Optimal ? strictSolution(problem, eliminate, result, out) : result.x;
     // x = [sum P_k qdd'_k | tau | w]
     auto qdd = out.x.head(nv_);
     qdd.setZero();
     for (int k = 0; k < nt_; ++k) {
       if (motion_[k] < 0) continue;
-      const auto u = result.x.segment(motion_[rep_[k]] * nv_, nv_);
+      const auto u = z.segment(motion_[rep_[k]] * nv_, nv_);
       if (rep_[k] != k)
         ;  // the level's variable, added once (by its first task)
       else if (projectors_.isIdentity(k))
@@ -217,13 +242,13 @@ class GhcSolver final : public HierarchySolver {
     }
     const int nu = nm_ * nv_;
     if (eliminate) {
-      out.x.tail(nw_) = result.x.segment(nu, nw_);
+      out.x.tail(nw_) = z.segment(nu, nw_);
       auto tau = out.x.segment(nv_, na_);
       tau = t0_;
       tau.noalias() += T_.leftCols(nv_) * qdd;
       tau.noalias() += T_.rightCols(nw_) * out.x.tail(nw_);
     } else {
-      out.x.tail(na_ + nw_) = result.x.segment(nu, na_ + nw_);
+      out.x.tail(na_ + nw_) = z.segment(nu, na_ + nw_);
     }
   }
 
@@ -237,6 +262,63 @@ class GhcSolver final : public HierarchySolver {
   }
 
  private:
+  // `under_active_bounds`: strict (default, the cascade) or paper (the single QP).
+  static bool readUnderActiveBounds(const ConfigNode& config) {
+    const std::string mode = config.get<std::string>("under_active_bounds", "strict");
+    if (mode != "strict" && mode != "paper")
+      config.failAt("under_active_bounds", "must be 'strict' (the strict cascade) or 'paper' (the single QP), not '" +
+                                               mode + "'");
+    return mode == "strict";
+  }
+
+  // `regularization_profile`: filtered (default) or uniform (the paper's w_r |z|^2).
+  static bool readRegularizationProfile(const ConfigNode& config) {
+    const std::string mode = config.get<std::string>("regularization_profile", "filtered");
+    if (mode != "filtered" && mode != "uniform")
+      config.failAt("regularization_profile",
+                    "must be 'filtered' (w_r on the directions a task does not see) or 'uniform' (the paper's "
+                    "w_r |z|^2), not '" + mode + "'");
+    if (!(config.get<double>("filter_singular_value", 0.01) > 0.0))
+      config.failAt("filter_singular_value", "must be positive");
+    return mode == "filtered";
+  }
+
+  // The filtered profile (filtered_regularization.hpp): each level's
+  // variable keeps w_r only on the directions its tasks do not see.
+  void filterSeenDirections(const std::vector<Task*>& tasks, Eigen::MatrixXd& H) {
+    for (int b = 0; b < nt_; ++b) {
+      if (motion_[b] < 0 || rep_[b] != b) continue;
+      filter_.clear();
+      for (int k = 0; k < nt_; ++k) {
+        if (rep_[k] != b || motion_[k] < 0) continue;
+        const double e = group_size_[b] > 1 ? 1.0 - priorities_.value(k, k) : 1.0;
+        if (e > 0.0) filter_.add(tasks[k]->matrix().leftCols(nv_), e);
+      }
+      const int o = motion_[b] * nv_;
+      filter_.subtractSeen(H.block(o, o, nv_, nv_), 2.0 * settings_.regularization, filter_singular_value_);
+    }
+  }
+
+  // The solution to return: the single QP's, or, when an inequality could be
+  // traded between strict priorities (StrictCascade::needed), the strict
+  // cascade's (strict_cascade.hpp). A failed stage keeps the single QP's solution and
+  // says so in the message.
+  const Eigen::VectorXd& strictSolution(const QpProblem& problem, bool eliminate, const QpResult& single,
+                                        SolverOutput& out) {
+    if (!strict_under_bounds_) return single.x;
+    stages_.compute(projectors_, task_block_, leader_);
+    ghc::StrictCascade& cascade = eliminate ? reduced_cascade_ : full_cascade_;
+    if (!cascade.needed(problem, stages_, single.x, kActiveTolerance)) return single.x;
+    const bool solved = cascade.solve(problem, stages_, J_, row_block_, 2.0 * settings_.regularization);
+    out.iterations += cascade.iterations();
+    if (solved) return cascade.solution();
+    std::snprintf(cascade_message_, sizeof cascade_message_,
+                  "strict cascade: stage %d failed (%s); the single-QP solution is returned", cascade.failedStage(),
+                  toString(cascade.status()));
+    out.message = cascade_message_;
+    return single.x;
+  }
+
   // rep_[k]: the first motion task of task k's level (k itself when alone);
   // group_size_[r]: the motion tasks of the level of r.
   void groupLevels(const std::vector<Task*>& tasks, const Priorities& priorities) {
@@ -395,6 +477,10 @@ class GhcSolver final : public HierarchySolver {
   ConfigNode config_;
   ghc::Settings settings_;
   int nv_, na_, nw_, nx_;
+  bool strict_under_bounds_;
+  bool filtered_;
+  double filter_singular_value_;
+  ghc::FilteredRegularization filter_;
   int nt_ = 0, nm_ = 0, n_eq_ = 0, n_in_ = 0, max_wrench_rows_ = 0;
   bool first_configure_ = true, configured_ = false;
   std::vector<int> motion_;  // task -> motion index (its qdd' block), -1 for wrench tasks
@@ -418,6 +504,14 @@ class GhcSolver final : public HierarchySolver {
   std::unique_ptr<QpBackend> qp_;
   QpProblem full_, reduced_;
   QpResult full_result_, reduced_result_;
+  // The strict cascade (strict_under_bounds_): one per problem form.
+  static constexpr double kActiveTolerance = 1e-7;
+  std::vector<int> row_block_;   // row of J_ -> its task's variable, -1 without objective
+  std::vector<int> task_block_;  // task -> its level's variable, -1 for wrench tasks
+  std::vector<int> leader_;      // variable -> the task whose projector maps it
+  ghc::StrictStages stages_;
+  ghc::StrictCascade full_cascade_, reduced_cascade_;
+  char cascade_message_[160] = "";
 };
 
 }  // namespace

@@ -17,11 +17,19 @@ namespace {
 using hierarch::sandbox::RunMetrics;
 using hierarch::sandbox::RunResult;
 
-RunResult run(const std::string& scenario, const std::string& solver) {
+// overrides: "PATH=VALUE" as `hierarch sandbox run --set` takes them.
+RunResult run(const std::string& scenario, const std::string& solver, const std::vector<std::string>& overrides = {}) {
   hierarch::sandbox::RunOptions options;
   options.solver = solver;
   options.plots = false;
-  options.out_dir = (std::filesystem::temp_directory_path() / ("hierarch_" + scenario + "_" + solver)).string();
+  for (const auto& o : overrides) {
+    const auto v = hierarch::sandbox::parseOverrideAssignment(o, "test");
+    hierarch::sandbox::addOverride(options.overrides, v.path, v.value, "test");
+  }
+  // One directory per test: ctest runs tests of this file side by side.
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  options.out_dir =
+      (std::filesystem::temp_directory_path() / ("hierarch_" + scenario + "_" + solver + "_" + test)).string();
   return hierarch::sandbox::runScenario(std::string(HIERARCH_SCENARIOS_DIR) + "/" + scenario + ".yaml", options);
 }
 
@@ -59,14 +67,21 @@ TEST(KukaK1, LimitsObstacleAndTopTaskUnderGhc) {
 
 // The elbow target is reachable without touching the plane (HQP reaches it,
 // KukaK1.HqpReachesEveryReachableTopTarget). In 2▷1▷3 the lower end-effector
-// task presses the end effector against the active obstacle row, and the single
-// GHC QP trades the top elbow task against it through the regularisation:
-// elbow error 2.8e-3 m with the paper's omega_r = 0.01, 3.6e-5 m with the
-// omega_r = 1e-4 of k1_controller.yaml, 1.0e-6 m with 1e-6 (integrated jerk
-// 106 / 715 / 5140; docs/results.md).
+// task presses the end effector against the active obstacle row. At the
+// paper's omega_r = 0.01 (k1_controller.yaml) the strict cascade keeps the top
+// elbow task at HQP's level (7.8e-7 m, docs/results.md); the paper's single QP
+// trades it against the lower task through the bound (2.8e-3 m).
 TEST(KukaK1, GhcTopElbowUnderActiveObstacle) {
   const RunResult r = run("k1_priority_switching", "ghc");
-  EXPECT_LE(error(r.metrics, "2▷1▷3", "elbow"), kTop);
+  EXPECT_LE(error(r.metrics, "2▷1▷3", "elbow"), 1e-5);
+}
+
+TEST(KukaK1, PaperSingleQpTradesTheTopElbowThroughTheObstacle) {
+  const RunResult r = run("k1_priority_switching", "ghc",
+                          {"controller.solver.ghc.under_active_bounds=paper",
+                           "controller.solver.ghc.regularization_profile=uniform"});
+  EXPECT_GT(error(r.metrics, "2▷1▷3", "elbow"), 1e-3);
+  EXPECT_GE(r.metrics.min_obstacle_distance, 0.02 - 1e-3);
 }
 
 TEST(KukaK1, HqpReachesEveryReachableTopTarget) {
@@ -109,24 +124,23 @@ void expectStrictPriority(const RunResult& r, double tolerance, double last) {
   EXPECT_GT(error(r.metrics, "2▷1▷3", "end_effector"), 0.1);
 }
 
-// GHC, last phase (elbow re-inserted): since a `delete` also moves alpha_ki
-// -> 0 for every other task k (scenario_director.cpp), the posture is no
-// longer projected into the deleted elbow's null space in phase 1▷3 (posture
-// error 0.42, HQP 0.42; it was 2.25 with alpha_22 = 1 alone, joint 6 drifting
-// at -0.17 rad/s), and the last phase behaves as phase 1▷2▷3, the same
-// hierarchy: end-effector error 4.5e-5 m (mean over the last 0.8 s; before
-// the fix 1.5e-4), phase 1▷2▷3 5.5e-5. In both, joint 6 swings within
-// +-0.5 rad/s (posture against the end effector through the active |qdot|
-// rows of the single GHC QP), the end-effector error staying in 3e-5 .. 1.1e-4.
+// GHC at the paper's omega_r = 0.01: with the filtered regularisation (the
+// default; the directions a task sees are not damped away from singularity)
+// the top errors are HQP's (2.2e-6 .. 3.9e-6 m, HQP 1.1e-6 .. 3.7e-6,
+// docs/results.md K3); with the paper's uniform w_r the top end effector kept
+// 5.5e-5 m (the drift Jdot v left uncompensated by the damping, see
+// solvers/ghc/filtered_regularization.hpp).
+constexpr double kGhcTop = 5e-6;
+
 TEST(KukaK3, StrictPriorityGhcFixedTargets) {
   const RunResult r = run("k3_ghc_vs_hqp", "ghc");
   expectLimits(r);
-  expectStrictPriority(r, kTop, 1e-3);
+  expectStrictPriority(r, kGhcTop, kGhcTop);
 }
 
-TEST(KukaK3, StrictPriorityGhcFixedTargetsAfterReinsertion) {
-  const RunResult r = run("k3_ghc_vs_hqp", "ghc");
-  expectStrictPriority(r, kTop, kTop);
+TEST(KukaK3, UniformRegularizationBiasesTheTopTask) {
+  const RunResult r = run("k3_ghc_vs_hqp", "ghc", {"controller.solver.ghc.regularization_profile=uniform"});
+  EXPECT_GT(error(r.metrics, "1▷2▷3", "end_effector"), 2e-5);
 }
 
 TEST(KukaK3, StrictPriorityHqpFixedTargets) {

@@ -53,6 +53,37 @@ TEST(GhcNoAllocation, HumanoidStandingOnTwoFeet) {
   }
 }
 
+// The strict cascade (K1's controller, joints 1 and 6 1 mrad/s short of
+// their velocity bound): the stages run, allocation-free. That they ran shows in
+// the solution, which differs from the paper's single QP's.
+TEST(GhcNoAllocation, StrictCascadeUnderActiveBounds) {
+  const std::string file = std::string(HIERARCH_CONFIGS_DIR) + "/../scenarios/k1_controller.yaml";
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string paper_yaml = text.str();
+  const std::size_t ghc = paper_yaml.find("  ghc:\n");
+  ASSERT_NE(ghc, std::string::npos);
+  paper_yaml.insert(ghc + 7, "    under_active_bounds: paper\n");
+  auto strict = Controller::fromFile(file);
+  auto paper = Controller::fromConfig(ConfigNode::loadString(paper_yaml, file));
+  RobotState state = strict->initialState();
+  state.v[0] = state.v[5] = 0.999;
+  strict->update(state, 0.0);
+  double difference = 0.0;
+  for (int k = 0; k < 10; ++k) {
+    state.v[5] -= 0.0001;
+    test::startCountingAllocations();
+    const Command& cmd = strict->update(state, 0.001 * (k + 1));
+    EXPECT_EQ(test::stopCountingAllocations(), 0) << "update " << k;
+    EXPECT_EQ(cmd.status, SolveStatus::Optimal) << cmd.message;
+    EXPECT_EQ(cmd.message, "");
+    const Command& reference = paper->update(state, 0.001 * (k + 1));
+    difference = std::max(difference, (cmd.tau - reference.tau).cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(difference, 1e-6) << "the cascade did not run: the bounds are not active";
+}
+
 // The H1 controller (docs/results.md): force tasks fed a measurement every
 // period, wrench tasks on the soles' moments, a posture with per-joint gains.
 TEST(GhcNoAllocation, TablePushControllerWithForceMeasurements) {

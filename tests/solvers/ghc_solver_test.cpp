@@ -237,6 +237,84 @@ TEST_P(GhcProperties, LowerTasksNeverChangeHigherResiduals) {
   }
 }
 
+// The paper's formulation (19) exactly: one QP, w_r on every component.
+const std::string kPaperFormulation = ", under_active_bounds: paper, regularization_profile: uniform";
+
+// The inequality rows of c's constraints at their bound at cmd's solution
+// (to 1e-7 x max(1, |row| + |bound|)).
+int activeInequalities(Controller& c, const Command& cmd) {
+  const VectorX x = xOf(cmd);
+  int active = 0;
+  for (int i = 0; i < c.numConstraints(); ++i) {
+    const Constraint& k = c.constraint(i);
+    for (int r = 0; r < k.numInequalities(); ++r) {
+      const double v = k.inequalityMatrix().row(r).dot(x), n = k.inequalityMatrix().row(r).norm();
+      for (const double bound : {k.lowerBound()[r], k.upperBound()[r]})
+        if (std::isfinite(bound) && std::abs(v - bound) <= 1e-7 * std::max(1.0, n + std::abs(bound))) ++active;
+    }
+  }
+  return active;
+}
+
+// 3. Under active bounds, at the paper's w_r = 0.01: with the strict cascade
+// (the default) a lower task added below the stack, or the lowest task's
+// target changed, never raises a higher task's own objective; the paper's
+// single QP does (the lower task pushes on a shared active bound), which
+// shows the problems exercise the property.
+TEST_P(GhcProperties, StrictCascadeKeepsHigherObjectivesUnderActiveBounds) {
+  const Robot r = GetParam();
+  const std::vector<int> stack = fullStack(r);
+  std::vector<int> added = stack;
+  added.push_back(static_cast<int>(robotTasks(r).size()) - 1);
+  const double wr = 0.01;
+  for (const bool strict : {true, false}) {
+    const std::string formulation = strict ? "" : kPaperFormulation;
+    auto full = build(r, stack, "ghc", true, wr, formulation);
+    auto more = build(r, added, "ghc", true, wr, formulation);
+    int moved = 0, bounded = 0;
+    double worst_growth = 0.0;
+    for (int s = 0; s < kProblems; ++s) {
+      RandomProblem p = randomProblem(*full, r, 6000 + s);
+      // Every KUKA joint 2 mrad/s short of its velocity bound: |qdd| <= 2
+      // rad/s^2 towards it for one period (the humanoid's bounds are active
+      // without it).
+      if (!r.humanoid) p.state.v = 0.3 * p.state.v.cwiseSign();
+      RandomProblem changed = p;
+      changed.targets["posture"] = randomProblem(*full, r, 7000 + s).targets["posture"];
+      const Command& ca = solveProblem(*full, p);
+      ASSERT_EQ(ca.status, SolveStatus::Optimal) << ca.message;
+      ASSERT_STREQ(ca.message.c_str(), "") << "seed " << s;
+      const auto a = ownResiduals(ca);
+      bounded += activeInequalities(*full, ca) > 0 ? 1 : 0;
+      const Command& cc = solveProblem(*more, p);
+      EXPECT_STREQ(cc.message.c_str(), "") << "seed " << s;
+      const auto c = ownResiduals(cc);
+      const Command& cd = solveProblem(*full, changed);
+      EXPECT_STREQ(cd.message.c_str(), "") << "seed " << s;
+      const auto d = ownResiduals(cd);
+      bool any = false;
+      for (std::size_t k = 0; k + 1 < stack.size(); ++k) {
+        const double growth = std::max(c[k] - a[k], d[k] - a[k]);
+        worst_growth = std::max(worst_growth, growth);
+        any = any || std::abs(c[k] - a[k]) > 1e-6 * std::max(1.0, a[k]) ||
+              std::abs(d[k] - a[k]) > 1e-6 * std::max(1.0, a[k]);
+        if (strict) {
+          const double tol = 1e-9 * std::max(1.0, a[k]);
+          EXPECT_LE(c[k], a[k] + tol) << "seed " << s << " level " << k << " (a lower task added)";
+          EXPECT_NEAR(d[k], a[k], tol) << "seed " << s << " level " << k << " (lowest changed)";
+        }
+      }
+      moved += any ? 1 : 0;
+    }
+    std::cout << "[ghc] " << r.model << (strict ? " strict cascade" : " paper single QP")
+              << ", w_r = 0.01, bounds on: worst growth of a higher task's objective " << worst_growth << "; "
+              << moved << "/" << kProblems << " problems where one moved by > 1e-6, an inequality active in "
+              << bounded << "/" << kProblems << "\n";
+    EXPECT_GE(bounded, kProblems / 2) << "the problems no longer have active bounds";
+    if (!strict) EXPECT_GE(moved, 1) << "the paper's single QP no longer shows the trade through a bound";
+  }
+}
+
 // 6. Continuity in alpha: 100 equal steps of a swap of the two top tasks.
 TEST_P(GhcProperties, SolutionIsContinuousAlongATransition) {
   const Robot r = GetParam();
@@ -301,7 +379,7 @@ TEST_P(GhcProperties, OptimumEqualsADenseReferenceSolvedByIpopt) {
   const Robot r = GetParam();
   const std::vector<int> stack = fullStack(r);
   const double wr = 1e-3;
-  auto c = build(r, stack, "ghc", true, wr);
+  auto c = build(r, stack, "ghc", true, wr, kPaperFormulation);
   const VariableLayout& layout = c->layout();
   const int nv = layout.nv(), nx = layout.size(), nt = c->numTasks(), nr = nx - nv;
   std::unique_ptr<QpBackend> ipopt =

@@ -1,0 +1,121 @@
+// GHC's strict cascade (strict_cascade.hpp).
+#include "strict_cascade.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hierarch::ghc {
+namespace {
+
+// Whether the row value v is within tolerance of the finite bound `bound`,
+// scaled like qpConstraintViolation: max(1, |n| + |bound|).
+bool touches(double v, double bound, double row_norm, double tolerance) {
+  return std::isfinite(bound) && std::abs(v - bound) <= tolerance * std::max(1.0, row_norm + std::abs(bound));
+}
+
+// Whether an inequality row or bound of `problem` is violated or active at x
+// (within tolerance x the row's scale, as qpConstraintViolation scales them).
+bool reachesABound(const QpProblem& problem, const Eigen::VectorXd& x, double tolerance) {
+  for (int r = 0; r < problem.numInequalities(); ++r) {
+    const double v = problem.A.row(r).dot(x), n = problem.A.row(r).norm();
+    if (v <= problem.l[r] || v >= problem.u[r] || touches(v, problem.l[r], n, tolerance) ||
+        touches(v, problem.u[r], n, tolerance))
+      return true;
+  }
+  if (problem.lb.size() == x.size())
+    for (int i = 0; i < x.size(); ++i)
+      if (x[i] <= problem.lb[i] || x[i] >= problem.ub[i] || touches(x[i], problem.lb[i], 1.0, tolerance) ||
+          touches(x[i], problem.ub[i], 1.0, tolerance))
+        return true;
+  return false;
+}
+
+}  // namespace
+
+bool StrictCascade::needed(const QpProblem& single, const StrictStages& stages, const Eigen::VectorXd& x,
+                           double tolerance) {
+  if (stages.count() < 2) return false;
+  if (reachesABound(single, x, tolerance)) return true;
+  for (int s = 0; s + 1 < stages.count(); ++s) {
+    truncated_ = x;
+    for (int b = 0; b < blocks_; ++b)
+      if (stages.stage(b) > s) truncated_.segment(b * nv_, nv_).setZero();
+    if (reachesABound(single, truncated_, tolerance)) return true;
+  }
+  return false;
+}
+
+bool StrictCascade::solve(const QpProblem& single, const StrictStages& stages, const Eigen::MatrixXd& task_rows,
+                          const std::vector<int>& row_block, double held_diagonal) {
+  iterations_ = 0;
+  failed_stage_ = -1;
+  problem_.H = single.H;
+  problem_.g = single.g;
+  problem_.A = single.A;
+  problem_.l = single.l;
+  problem_.u = single.u;
+  problem_.lb = single.lb;
+  problem_.ub = single.ub;
+  problem_.A_eq.topRows(n_eq_) = single.A_eq;
+  problem_.A_eq.bottomRows(problem_.numEqualities() - n_eq_).setZero();
+  problem_.b_eq.head(n_eq_) = single.b_eq;
+  problem_.b_eq.tail(problem_.numEqualities() - n_eq_).setZero();
+  for (int b = 0; b < blocks_; ++b)
+    if (stages.stage(b) > 0) hold(b, held_diagonal);
+  for (int s = 0; s < stages.count(); ++s) {
+    if (s > 0)
+      for (int b = 0; b < blocks_; ++b) {
+        if (stages.stage(b) == s - 1) fixTasksOf(b, task_rows, row_block);
+        if (stages.stage(b) == s) release(single, stages, s, b);
+      }
+    const QpStatus status = qp_->solve(problem_, result_);
+    iterations_ += result_.iterations;
+    if (status != QpStatus::Optimal) {
+      failed_stage_ = s;
+      return false;
+    }
+  }
+  return true;
+}
+
+// Variable `block` out of the stage: no objective, no constraint column, no
+// coupling in H; the diagonal keeps it strictly convex, so the QP sets it to 0.
+void StrictCascade::hold(int block, double held_diagonal) {
+  const int o = block * nv_;
+  problem_.H.middleRows(o, nv_).setZero();
+  problem_.H.middleCols(o, nv_).setZero();
+  problem_.H.block(o, o, nv_, nv_).diagonal().setConstant(held_diagonal);
+  problem_.g.segment(o, nv_).setZero();
+  problem_.A.middleCols(o, nv_).setZero();
+  problem_.A_eq.topRows(n_eq_).middleCols(o, nv_).setZero();
+}
+
+// Variable `block` back as in the single QP, except its coupling in H with
+// variables still held (non-zero only when a wrench task acts through tau).
+void StrictCascade::release(const QpProblem& single, const StrictStages& stages, int stage, int block) {
+  const int o = block * nv_;
+  problem_.H.middleRows(o, nv_) = single.H.middleRows(o, nv_);
+  problem_.H.middleCols(o, nv_) = single.H.middleCols(o, nv_);
+  for (int c = 0; c < blocks_; ++c)
+    if (stages.stage(c) > stage) {
+      problem_.H.block(o, c * nv_, nv_, nv_).setZero();
+      problem_.H.block(c * nv_, o, nv_, nv_).setZero();
+    }
+  problem_.g.segment(o, nv_) = single.g.segment(o, nv_);
+  problem_.A.middleCols(o, nv_) = single.A.middleCols(o, nv_);
+  problem_.A_eq.topRows(n_eq_).middleCols(o, nv_) = single.A_eq.middleCols(o, nv_);
+}
+
+// A_k qdd'_b = y_k for every task k on variable `block`, y_k from the stage
+// that just ended.
+void StrictCascade::fixTasksOf(int block, const Eigen::MatrixXd& task_rows, const std::vector<int>& row_block) {
+  const int o = block * nv_;
+  const auto x = result_.x.segment(o, nv_);
+  for (int r = 0; r < static_cast<int>(row_block.size()); ++r) {
+    if (row_block[r] != block) continue;
+    problem_.A_eq.row(n_eq_ + r).segment(o, nv_) = task_rows.row(r);
+    problem_.b_eq[n_eq_ + r] = task_rows.row(r).dot(x);
+  }
+}
+
+}  // namespace hierarch::ghc
