@@ -7,7 +7,9 @@
 // update: p50_us, p99_us, max_us, mean_us (CPU time of the thread), and the
 // QP iterations per update (max_iterations, mean_iterations). A replay that
 // does not reproduce its run's torques bit for bit is an error.
-// Names: Replay/<scenario>/<solver>. Run (about 5 minutes; the recording runs
+// Names: Replay/<scenario>/<solver>[-<variant>] (a variant runs with one
+// override, e.g. ghc-uniform: the paper's uniform regularisation). Run (about
+// 5 minutes; the recording runs
 // of Bullet come first and are not timed):
 //   taskset -c 1 build/bin/hierarch-replay-bench --benchmark_format=json > replay.json
 // HIERARCH_REPLAY_DURATION=<s> shortens every scenario (a quick look).
@@ -28,16 +30,26 @@ namespace {
 
 std::string scenarioPath(const std::string& file) { return std::string(HIERARCH_SCENARIOS_DIR) + "/" + file; }
 
-/// The recording of a scenario under a solver, made at first use.
-const ControllerInputTape& recording(const std::string& file, const std::string& solver) {
+/// `set`: one "PATH=VALUE" override ("" = none), as `sandbox run --set`.
+ScenarioOverrides overridesOf(const std::string& set) {
+  ScenarioOverrides o;
+  if (set.empty()) return o;
+  const YamlOverride v = parseOverrideAssignment(set, "bench");
+  addOverride(o, v.path, v.value, "bench");
+  return o;
+}
+
+/// The recording of a scenario under a solver and an override, made at first use.
+const ControllerInputTape& recording(const std::string& file, const std::string& solver, const std::string& set) {
   static std::map<std::string, std::unique_ptr<ControllerInputTape>> tapes;
-  std::unique_ptr<ControllerInputTape>& tape = tapes[file + "|" + solver];
+  std::unique_ptr<ControllerInputTape>& tape = tapes[file + "|" + solver + "|" + set];
   if (tape) return *tape;
   tape = std::make_unique<ControllerInputTape>();
   RunOptions options;
   options.solver = solver;
   options.plots = false;
   options.replay = false;
+  options.overrides = overridesOf(set);
   if (const char* d = std::getenv("HIERARCH_REPLAY_DURATION")) options.duration = std::atof(d);
   const std::filesystem::path dir = std::filesystem::temp_directory_path() /
                                     ("hierarch-replay-bench-" + std::to_string(getpid())) / (file + "-" + solver);
@@ -48,10 +60,11 @@ const ControllerInputTape& recording(const std::string& file, const std::string&
   return *tape;
 }
 
-void replay(benchmark::State& st, const std::string& file, const std::string& solver) {
-  const ControllerInputTape& tape = recording(file, solver);
+void replay(benchmark::State& st, const std::string& file, const std::string& solver, const std::string& set) {
+  const ControllerInputTape& tape = recording(file, solver, set);
   ReplayOptions options;
   options.solver = solver;
+  options.overrides = overridesOf(set);
   ReplayResult r;
   for (auto _ : st) {
     r = replayController(scenarioPath(file), tape, options);
@@ -80,9 +93,13 @@ void registerReplays() {
     const char* name;
     const char* file;
     const char* solver;  // "" = the scenario's own
+    const char* set = "";  // one override, "PATH=VALUE"
   };
   static const Case kCases[] = {
       {"h1_table_push/ghc", "h1_table_push_ghc_t003.yaml", ""},
+      // The paper's uniform regularisation: what the filtered profile costs.
+      {"h1_table_push/ghc-uniform", "h1_table_push_ghc_t003.yaml", "",
+       "controller.solver.ghc.regularization_profile=uniform"},
       {"h1_table_push/ghc-quasistatic", "h1_table_push_t003.yaml", ""},
       {"h2a_com_sinusoid/tsid", "h2a_com_sinusoid.yaml", ""},
       {"h2b_arms_on_table/tsid", "h2b_arms_on_table.yaml", ""},
@@ -93,7 +110,7 @@ void registerReplays() {
   };
   for (const Case& c : kCases)
     benchmark::RegisterBenchmark((std::string("Replay/") + c.name).c_str(),
-                                 [c](benchmark::State& st) { replay(st, c.file, c.solver); })
+                                 [c](benchmark::State& st) { replay(st, c.file, c.solver, c.set); })
         ->UseManualTime()
         ->Iterations(1)
         ->Unit(benchmark::kMillisecond);

@@ -56,6 +56,7 @@ hierarch_sdk_test(config_node_test config/config_node_test.cpp)
 hierarch_sdk_test(task_setters_test problem/task_setters_test.cpp)
 hierarch_sdk_test(robot_state_reader_test problem/robot_state_reader_test.cpp)
 hierarch_sdk_test(max_abs_entry_test solvers/max_abs_entry_test.cpp)
+hierarch_sdk_test(ghc_filtered_regularization_test solvers/ghc_filtered_regularization_test.cpp)
 hierarch_sdk_test(fixed_base_solvers_test solvers/fixed_base_solvers_test.cpp)
 hierarch_sdk_test(reader_mutation_test fuzz/reader_mutation_test.cpp)
 

@@ -15,8 +15,16 @@
 // (sigma = 0, as in the paper), continuously less as sigma grows past s, so
 // a task far from singular is solved without bias and a task near a
 // singularity is damped as in the paper (no switching at a threshold).
-// A is the level's stacked rows, each task's scaled by sqrt(e_k).
+// A is the level's stacked rows, each task's scaled by sqrt(e_k). Rows that
+// each select one coordinate (a posture task: one non-zero per row, in
+// distinct columns) make A A^T diagonal: then the term is a diagonal update,
+// w a_i^2 / (a_i^2 + s^2) at each selected column, without the Cholesky and
+// products (H1's 32-row posture: the filtered profile's main cost).
 // Allocation-free after configure().
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
@@ -27,6 +35,8 @@ class FilteredRegularization {
   void configure(int nv, int max_rows) {
     rows_ = Eigen::MatrixXd::Zero(std::max(max_rows, 1), nv);
     gram_ = Eigen::MatrixXd::Zero(std::max(max_rows, 1), std::max(max_rows, 1));
+    column_.assign(std::max(max_rows, 1), -1);
+    taken_.assign(nv, 0);
     count_ = 0;
   }
 
@@ -44,6 +54,13 @@ class FilteredRegularization {
   template <typename Block>
   void subtractSeen(Block&& H_block, double w, double s) {
     if (count_ == 0) return;
+    if (selectsCoordinates()) {
+      for (int i = 0; i < count_; ++i) {
+        const double a2 = rows_(i, column_[i]) * rows_(i, column_[i]);
+        H_block(column_[i], column_[i]) -= w * a2 / (a2 + s * s);
+      }
+      return;
+    }
     auto A = rows_.topRows(count_);
     auto G = gram_.topLeftCorner(count_, count_);
     G.noalias() = A * A.transpose();
@@ -54,7 +71,28 @@ class FilteredRegularization {
   }
 
  private:
+  // Whether every row has exactly one non-zero, each in its own column
+  // (column_[i]: row i's).
+  bool selectsCoordinates() {
+    const int nv = static_cast<int>(rows_.cols());
+    std::fill(taken_.begin(), taken_.end(), 0);
+    for (int i = 0; i < count_; ++i) {
+      int column = -1;
+      for (int j = 0; j < nv; ++j) {
+        if (rows_(i, j) == 0.0) continue;
+        if (column >= 0) return false;
+        column = j;
+      }
+      if (column < 0 || taken_[column]) return false;
+      taken_[column] = 1;
+      column_[i] = column;
+    }
+    return true;
+  }
+
   Eigen::MatrixXd rows_, gram_;
+  std::vector<int> column_;
+  std::vector<char> taken_;
   int count_ = 0;
 };
 
