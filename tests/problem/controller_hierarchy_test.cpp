@@ -159,3 +159,57 @@ TEST(ControllerHierarchy, BadCallsNameWhatIsWrong) {
 
 }  // namespace
 }  // namespace hierarch
+
+namespace hierarch {
+namespace {
+
+// A motion task's integral holds while the hierarchy around it changes
+// (Task::setHierarchyChanging): deleted, then inserted at 0.05 s over 0.05 s,
+// the elbow (ki 10) integrates from 0.10 s; with `integral_in_transitions:
+// keep` from the insertion call at 0.05 s. At a constant state (constant
+// error e) their task accelerations then differ by ki e (0.10 - 0.05).
+TEST(ControllerHierarchy, IntegralsHoldWhileTheHierarchyAroundTheTaskChanges) {
+  for (const char* solver : {"ghc", "hqp"}) {
+    auto build = [&](const std::string& mode) {
+      const std::string yaml =
+          "robot: {urdf: " + test::projectModel("kuka_lwr4") + ", base: fixed}\n"
+          "initial_state: {joints: {lwr_joint_2: 0.6, lwr_joint_4: -1.2, lwr_joint_6: 0.5}}\n"
+          "tasks:\n"
+          "  - {name: ee, type: cartesian, frame: lwr_ee, target: [0.45, 0.15, 0.55], kp: 100, kd: 20}\n"
+          "  - {name: elbow, type: cartesian, frame: lwr_elbow, target: [0.0, 0.1, 0.65], kp: 30, kd: 20, ki: 10, "
+          "integral_in_transitions: " + mode + "}\n"
+          "  - {name: posture, type: posture, kp: 30, kd: 20}\n"
+          "constraints:\n  - {name: dynamics, type: equation-of-motion}\n"
+          "levels: [[elbow], [ee], [posture]]\n"
+          "solver: {type: " + std::string(solver) + "}\n";
+      return Controller::fromConfig(ConfigNode::loadString(yaml, "arm.yaml"));
+    };
+    auto hold = build("hold"), keep = build("keep");
+    const int elbow = hold->taskIndex("elbow");
+    for (Controller* c : {hold.get(), keep.get()}) {
+      c->deleteTask("elbow", 0.0, 0.0);
+      for (int k = 0; k <= 200; ++k) {
+        const double t = 0.001 * k;
+        if (k == 50) c->insertTask("elbow", t, 0.05);
+        step(*c, t);
+        const bool held = dynamic_cast<const MotionTask&>(c->task(elbow)).integralHeld();
+        if (c == hold.get() && k == 70) EXPECT_TRUE(held) << solver << ": inserting";
+        if (c == hold.get() && k == 20) EXPECT_TRUE(held) << solver << ": deleted";
+        if (k == 150) EXPECT_EQ(held, false) << solver;
+      }
+    }
+    const VectorX e = hold->task(elbow).error();
+    ASSERT_GT(e.norm(), 0.05);
+    const VectorX difference = keep->task(elbow).vector() - hold->task(elbow).vector();
+    EXPECT_LT((difference - 10.0 * e * 0.05).cwiseAbs().maxCoeff(), 10.0 * e.cwiseAbs().maxCoeff() * 0.0021)
+        << solver << ": " << difference.transpose() << " against " << (0.5 * e).transpose();
+  }
+  EXPECT_THROW(Controller::fromConfig(ConfigNode::loadString(
+                   "robot: {urdf: " + test::projectModel("kuka_lwr4") + ", base: fixed}\n"
+                   "tasks: [{name: p, type: posture, integral_in_transitions: sometimes}]\n"
+                   "solver: {type: ghc}\n", "bad.yaml")),
+               ConfigError);
+}
+
+}  // namespace
+}  // namespace hierarch

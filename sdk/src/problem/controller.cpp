@@ -374,6 +374,7 @@ void Controller::solveStep(const RobotState& state, double time) {
   applySchedules(time);
   computeControlQuantities(model_, data_, state);
   const ControlContext ctx{model_, data_, state, layout_, time, dt_};
+  for (int i = 0; i < numTasks(); ++i) tasks_[i]->setHierarchyChanging(hierarchyChanging(i, time));
   for (Task* t : task_views_) t->update(ctx);
   for (Constraint* c : constraint_views_) c->update(ctx);
   output_.status = SolveStatus::NotConfigured;

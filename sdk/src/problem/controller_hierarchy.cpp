@@ -204,6 +204,12 @@ double Controller::lastPriorityChange(int task) const {
   return alphas_.lastChange(task);
 }
 
+bool Controller::hierarchyChanging(int i, double time) const {
+  if (deleted_[i]) return true;
+  if (solver_->hasPriorityMatrix()) return time < alphas_.lastChange(i);
+  return weight_ramps_[i].active;
+}
+
 void Controller::applySchedules(double time) {
   for (int i = 0; i < numTasks(); ++i) {
     ScalarRamp& w = weight_ramps_[i];

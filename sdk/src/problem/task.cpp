@@ -41,6 +41,11 @@ MotionTask::MotionTask(const TaskSetup& setup, int full_dimension, bool gain_map
   if (!finiteNonNegative(ki_)) c.failAt("ki", "gains must be finite and non-negative");
   if ((integral_limit_.array().isNaN()).any() || (integral_limit_.array() < 0).any())
     c.failAt("integral_limit", "must be non-negative (.inf: no limit)");
+  const std::string in_transitions = c.get<std::string>("integral_in_transitions", "hold");
+  if (in_transitions != "hold" && in_transitions != "keep")
+    c.failAt("integral_in_transitions", "must be 'hold' (no integration while the hierarchy around the task "
+                                        "changes) or 'keep', not '" + in_transitions + "'");
+  hold_in_transitions_ = in_transitions == "hold";
   velocity_ref_ = VectorX::Zero(n);
   acceleration_ref_ = VectorX::Zero(n);
   integral_ = VectorX::Zero(n);
@@ -73,8 +78,10 @@ void MotionTask::setGains(const Eigen::Ref<const VectorX>& kp, const Eigen::Ref<
 
 void MotionTask::update(const ControlContext& ctx) {
   evaluate(ctx, jacobian_, drift_, full_error_);
-  integral_ += full_error_ * ctx.dt;
-  integral_ = integral_.cwiseMax(-integral_limit_).cwiseMin(integral_limit_);
+  if (!integral_held_) {
+    integral_ += full_error_ * ctx.dt;
+    integral_ = integral_.cwiseMax(-integral_limit_).cwiseMin(integral_limit_);
+  }
   // xdd* = xdd_ref + Kp e + Kd (xd_ref - J v) + Ki int(e)
   desired_.noalias() = jacobian_ * ctx.state.v;
   desired_ = velocity_ref_ - desired_;

@@ -130,6 +130,9 @@ class Controller {
   void resizeSchedules();
   void pushPriorities();
   void applySchedules(double time);
+  /// Whether task i is deleted or a scheduled change of its priorities or
+  /// weight has not ended at `time` (Task::setHierarchyChanging).
+  bool hierarchyChanging(int i, double time) const;
   void checkUnenforcedRows();
   void solveStep(const RobotState& state, double time);
   void writeFallback(const RobotState& state, bool state_valid);

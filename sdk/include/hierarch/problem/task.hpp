@@ -55,6 +55,14 @@ class Task {
   /// Clears integral terms and other memory (e.g. when the task is inserted).
   virtual void reset() {}
 
+  /// Set by the Controller before each update: true while the task is
+  /// deleted or the hierarchy around it changes (its insertion or deletion,
+  /// a priority transition or weight ramp involving it). A task with integral
+  /// terms then holds them (anti-windup: the task cannot act as posed, and
+  /// its error there is not its own), unless configured with
+  /// `integral_in_transitions: keep`. Must not allocate.
+  virtual void setHierarchyChanging(bool /*changing*/) {}
+
   /// Size of the vector setTarget() takes (each task type documents its
   /// encoding, e.g. a Cartesian pose is [x y z qx qy qz qw]); 0: no target.
   virtual int targetSize() const { return 0; }
@@ -106,6 +114,9 @@ class MotionTask : public Task {
 
   void update(const ControlContext& ctx) final;
   void reset() override { integral_.setZero(); }
+  void setHierarchyChanging(bool changing) override { integral_held_ = changing && hold_in_transitions_; }
+  /// Whether the last update held the integral (see Task::setHierarchyChanging).
+  bool integralHeld() const { return integral_held_; }
 
   /// Feed-forward velocity and acceleration of the reference (full dimension).
   void setReferenceVelocity(const Eigen::Ref<const VectorX>& velocity) { velocity_ref_ = velocity; }
@@ -137,6 +148,7 @@ class MotionTask : public Task {
   VectorX kp_, kd_, ki_, integral_limit_;
   VectorX velocity_ref_, acceleration_ref_;
   VectorX integral_;
+  bool hold_in_transitions_ = true, integral_held_ = false;
   MatrixX jacobian_;
   VectorX drift_, full_error_, desired_;
 

@@ -16,7 +16,7 @@
 #include "hierarch/config/config_node.hpp"
 
 /// Bumped whenever a type a plugin sees changes layout or meaning.
-#define HIERARCH_PLUGIN_ABI_VERSION 4
+#define HIERARCH_PLUGIN_ABI_VERSION 5
 
 namespace hierarch {
 
