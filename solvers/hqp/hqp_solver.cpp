@@ -35,6 +35,8 @@
 
 #include "../max_abs_entry.hpp"
 #include "../row_space_elimination.hpp"
+#include "level_trace.hpp"
+#include "singular_value_filter.hpp"
 #include "hierarch/problem/hierarchy_solver.hpp"
 #include "hierarch/registry/plugin_api.hpp"
 
@@ -70,7 +72,13 @@ class HqpSolver final : public HierarchySolver {
     if (!(regularization_ > 0.0)) setup.config.failAt("regularization", "must be positive (it keeps every level's QP strictly convex)");
     rank_tolerance_ = setup.config.get<double>("rank_tolerance", 1e-7);
     if (!(rank_tolerance_ > 0.0)) setup.config.failAt("rank_tolerance", "must be positive");
+    singular_damping_ = setup.config.get<double>("singular_damping", kDefaultSingularDamping);
+    if (!(singular_damping_ >= 0.0)) setup.config.failAt("singular_damping", "must be >= 0 (0: every level exact)");
+    singular_threshold_ = setup.config.get<double>("singular_threshold", kDefaultSingularThreshold);
+    if (!(singular_threshold_ > 0.0)) setup.config.failAt("singular_threshold", "must be positive");
     refinement_steps_ = setup.config.boundedInt("refinement_steps", 3, 0, kMaxRefinementSteps);
+    const std::string trace = setup.config.get<std::string>("trace", "");
+    if (!trace.empty() && !trace_.open(trace)) setup.config.failAt("trace", "cannot write '" + trace + "'");
   }
 
   const char* type() const override { return "hqp"; }
@@ -105,6 +113,7 @@ class HqpSolver final : public HierarchySolver {
     least_norm_.tasks.clear();
     least_norm_.qp = make_qp_();
     sizeLevel(least_norm_, cap_);
+    filter_.reserve(max_rows, cap_);
     A_ = MatrixX::Zero(max_rows, nx_);
     b_ = VectorX::Zero(max_rows);
     res_ = VectorX::Zero(max_rows);
@@ -135,6 +144,7 @@ class HqpSolver final : public HierarchySolver {
     }
     Z_.setIdentity();
     x_.setZero();
+    if (trace_.on()) trace_.nextStep();
     int c0 = 0;  // Z_.rightCols(nx_ - c0) spans the current feasible directions
     if (n_eq_ > 0) {
       // x = minimum-norm solution of C x = d (pseudo-inverse through the LQ).
@@ -170,6 +180,7 @@ class HqpSolver final : public HierarchySolver {
       res_.head(m).noalias() = A_.topRows(m) * x_;
       res_.head(m) -= b_.head(m);
       const double scale = std::max(1.0, solvers::maxAbsEntry(A_.topRows(m)));
+      if (trace_.on()) trace_.levelRows(AZ_.topLeftCorner(m, r), rank_tolerance_ * scale);
       const int rank = solvers::eliminateRowSpace(AZ_.block(0, 0, m, r), Z_.block(0, c0, nx_, r), rank_tolerance_ * scale, perm_, work_);
       for (int i = 0; i < m; ++i) work_[i] = res_[perm_[i]];
       res_.head(m) = work_.head(m);
@@ -187,6 +198,10 @@ class HqpSolver final : public HierarchySolver {
       // Everything relative to the level's own largest curvature (no floor: a
       // level of tiny weight keeps the same conditioning as any other).
       const double scale_h = p.H.diagonal().head(rank).maxCoeff();
+      // Singularity-robust damping of the weakly seen directions, relative to
+      // the level's largest row-space column norm sqrt(scale_h / 2).
+      const double s_ref = std::sqrt(0.5 * scale_h);
+      sr_damping_ = filter_.apply(L, p.H.topLeftCorner(rank, rank), singular_threshold_ * s_ref, singular_damping_ * s_ref);
       level.damping.setZero();
       level.damping.segment(rank, r - rank).setConstant(regularization_ * scale_h);
       p.H.diagonal().segment(rank, r - rank) = level.damping.segment(rank, r - rank);
@@ -195,6 +210,8 @@ class HqpSolver final : public HierarchySolver {
       p.g.head(rank).noalias() = 2.0 * L.transpose() * res_.head(m);
       out.failed_level = static_cast<int>(l);
       if (!solveLevel(level, r, rank, scale_h, out, worst)) return;
+      if (trace_.on())
+        trace_.levelDone(static_cast<int>(l), m, r, rank, seen_damped_, refinements_, sr_damping_, Ain_, lower_, upper_, x_);
       // Lower levels move only in this level's null space: its residual stays.
       c0 += rank;
     }
@@ -244,7 +261,9 @@ class HqpSolver final : public HierarchySolver {
     setInequalities(level, r);
     QpStatus status = level.qp->solve(p, level.result);
     int iterations = level.result.iterations;
+    seen_damped_ = false, refinements_ = 0;
     if (status == QpStatus::InvalidInput && allFinite(p)) {
+      seen_damped_ = true;
       level.damping.head(rank).setConstant(kSeenDamping * scale_h);
       p.H.diagonal().head(rank) += level.damping.head(rank);
       status = level.qp->solve(p, level.result);
@@ -259,6 +278,7 @@ class HqpSolver final : public HierarchySolver {
         p.g.head(r) -= level.damping.head(r).cwiseProduct(level.z.head(r));
         const QpStatus refined = level.qp->solve(p, level.result);
         iterations += level.result.iterations;
+        ++refinements_;
         if (refined != QpStatus::Optimal) {  // keep the last optimal z
           level.result.x = level.z;
           break;
@@ -377,6 +397,14 @@ class HqpSolver final : public HierarchySolver {
   static constexpr double kSeenDamping = 1e-12;
   double regularization_ = 1e-9, rank_tolerance_ = 1e-7;
   int refinement_steps_ = 3;
+  // Singularity-robust damping (singular_value_filter.hpp), relative to each level's scale.
+  static constexpr double kDefaultSingularDamping = 0.1, kDefaultSingularThreshold = 0.1;
+  double singular_damping_ = kDefaultSingularDamping, singular_threshold_ = kDefaultSingularThreshold;
+  double sr_damping_ = 0.0;
+  solvers::SingularValueFilter filter_;
+  bool seen_damped_ = false;  // the last level's diagnostics (trace)
+  int refinements_ = 0;
+  solvers::HqpLevelTrace trace_;
   LevelRows least_norm_;
   std::function<std::unique_ptr<QpBackend>()> make_qp_;
   int n_eq_ = 0, n_in_ = 0, cap_ = 0;

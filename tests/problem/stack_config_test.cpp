@@ -140,7 +140,7 @@ TEST(StackConfig, AViolatedLimitThatTheSolverIgnoresIsReportedNotOptimal) {
 // one least-squares block under every strict solver, so GHC's top level is
 // as exact as HQP's (it was two independent, summed solutions before).
 TEST(StackConfig, TasksSharingALevelAreOneLeastSquaresBlockUnderGhcAsUnderHqp) {
-  std::string yaml = "levels: [[ee, elbow], [posture]]\n" + arm("solver: {type: hqp, ghc: {regularization: 1.0e-9}}\n");
+  std::string yaml = "levels: [[ee, elbow], [posture]]\n" + arm("solver: {type: hqp, ghc: {regularization: 1.0e-9}, hqp: {singular_damping: 0}}\n");
   yaml.replace(yaml.find("kp: 30, kd: 20}"), 15, "kp: 30, kd: 20, selection: [0, 0, 1]}");
   auto hqp = build(yaml);
   auto ghc = build(yaml, {"ghc", ""});

@@ -135,6 +135,20 @@ TEST(KukaK3, StrictPriorityHqpFixedTargets) {
   expectStrictPriority(r, kTop, kTop);
 }
 
+// Issue 14 part 3: HQP's singularity-robust damping (on by default) removes
+// the chatter of K3's second level, which sees a direction with a singular
+// value of 1e-5..1e-4 of its largest (docs/results.md, K3). Integrated jerk,
+// measured: fixed targets 6.10e7 without the damping, 8.67e4 with it;
+// lemniscate 3.57e7 and 1.11e5. The bound leaves room for the simulator, not
+// for the chatter.
+TEST(KukaK3, HqpJerkWithSingularDamping) {
+  for (const char* s : {"k3_ghc_vs_hqp", "k3_lemniscate"}) {
+    const RunResult r = run(s, "hqp");
+    EXPECT_EQ(r.failed_steps, 0) << s << ": " << r.first_failure;
+    EXPECT_LT(r.metrics.integrated_jerk_total, 3e5) << s;
+  }
+}
+
 TEST(KukaHqp, EveryStepSolved) {
   for (const char* s : {"k1_priority_switching", "k3_ghc_vs_hqp", "k3_lemniscate"}) {
     const RunResult r = run(s, "hqp");

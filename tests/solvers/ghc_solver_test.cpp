@@ -475,7 +475,7 @@ TEST_P(GhcVersusHqp, TopLevelResidualEqualsHqps) {
   const Robot r = GetParam();
   const double wr = 1e-11;  // larger: the regularisation of tau moves the top residual above 1e-6
   auto ghc = build(r, fullStack(r), "ghc", false, wr);
-  auto hqp = build(r, fullStack(r), "hqp", false, 1e-10);
+  auto hqp = build(r, fullStack(r), "hqp", false, 1e-10, ", singular_damping: 0");  // exact levels
   for (int s = 0; s < kProblems; ++s) {
     const RandomProblem p = randomProblem(*ghc, r, 6000 + s);
     const auto a = residuals(solveProblem(*ghc, p));
@@ -489,7 +489,7 @@ TEST_P(GhcVersusHqp, HqpIsBetterAtTheFirstLevelThatDiffers) {
   const Robot r = GetParam();
   for (const bool inequalities : {false, true}) {
     auto ghc = build(r, fullStack(r), "ghc", inequalities, 1e-11);
-    auto hqp = build(r, fullStack(r), "hqp", inequalities, 1e-10);
+    auto hqp = build(r, fullStack(r), "hqp", inequalities, 1e-10, ", singular_damping: 0");  // exact levels
     bool recorded = false;
     int hqp_failures = 0;
     for (int s = 0; s < kProblems; ++s) {

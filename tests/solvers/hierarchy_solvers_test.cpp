@@ -33,6 +33,10 @@ struct ProblemSpec {
   std::string constraints;  // beyond the equation of motion (and the feet)
   std::string solver = "hqp";
   double regularization = 1e-8;
+  // hqp's singularity-robust damping (docs/solvers.md): < 0 keeps the solver's
+  // defaults (on); 0 makes every level exact, as the lexicographic-optimality
+  // references assume.
+  double singular_damping = -1.0, singular_threshold = -1.0;
   int max_cartesian = 3;
   bool wrench_task = false;
   double control_period = 0.0;  // > 0: written to the YAML (the default is 1 ms)
@@ -104,7 +108,12 @@ std::string makeYaml(const ProblemSpec& spec, Random& rnd, int& num_tasks, int n
   y << "levels: [";
   for (std::size_t i = 0; i < names.size(); ++i) y << (i ? ", " : "") << "[" << names[i] << "]";
   y << "]\nsolver: {type: " << spec.solver;
-  if (spec.solver != "tsid") y << ", " << spec.solver << ": {regularization: " << spec.regularization << "}";
+  if (spec.solver != "tsid") {
+    y << ", " << spec.solver << ": {regularization: " << spec.regularization;
+    if (spec.singular_damping >= 0.0) y << ", singular_damping: " << spec.singular_damping;
+    if (spec.singular_threshold > 0.0) y << ", singular_threshold: " << spec.singular_threshold;
+    y << "}";
+  }
   y << "}\nqp: {type: active-set, max_iterations: 2000" << (spec.warm_start ? "" : ", warm_start: false") << "}\n";
   num_tasks = static_cast<int>(names.size());
   return y.str();
@@ -268,6 +277,34 @@ TEST_P(HqpProperties, StrictnessWithActiveInequalities) {
   std::printf("[ %s ] torque or velocity limits active at the optimum in %d of %d problems\n", m.name, active,
               kProblems);
   EXPECT_GE(active, kProblems * 8 / 10);
+}
+
+// The same with the singularity-robust damping of every level's seen
+// directions switched on everywhere (threshold 1: every direction seen more
+// weakly than the level's largest is damped): strictness does not depend on a
+// level being exact. That the damping is active is checked by comparing with
+// the exact cascade: the top residual differs (measured: in 22 of 50 KUKA and
+// 30 of 50 humanoid problems; where it does not, the top task is reached).
+TEST_P(HqpProperties, StrictnessWithActiveInequalitiesAndSingularDamping) {
+  const ModelCase& m = GetParam();
+  ProblemSpec spec = limitedSpec(m.humanoid);
+  spec.singular_damping = 0.3;
+  spec.singular_threshold = 1.0;
+  int active = 0;
+  checkStrictness(spec, 23, {"limits", "vlimits"}, &active);
+  EXPECT_GE(active, kProblems * 8 / 10);
+  ProblemSpec exact = spec;
+  exact.singular_damping = 0.0;
+  Random rnd(24), copy(24);
+  int differs = 0;
+  for (int trial = 0; trial < kProblems; ++trial) {
+    Problem damped = makeProblem(spec, rnd), undamped = makeProblem(exact, copy);
+    const double a = damped.controller->update(damped.state, 0.0).tasks[0].residual;
+    const double b = undamped.controller->update(undamped.state, 0.0).tasks[0].residual;
+    if (std::abs(a - b) > 1e-6 * std::max(1.0, b)) ++differs;
+  }
+  std::printf("[ %s ] damping changed the top residual in %d of %d problems\n", m.name, differs, kProblems);
+  EXPECT_GE(differs, kProblems / 4);
 }
 
 // --- HQP is lexicographically optimal ----------------------------------------
@@ -462,6 +499,7 @@ TEST_P(HqpProperties, LexicographicallyOptimalWithoutInequalitiesAgainstNullSpac
       ProblemSpec spec;
       spec.humanoid = m.humanoid;
       spec.regularization = 1e-10;
+      spec.singular_damping = 0.0;  // exact levels
       Problem p = makeProblem(spec, rnd);
       const Command& cmd = p.controller->update(p.state, 0.0);
       ASSERT_EQ(cmd.status, SolveStatus::Optimal) << cmd.message;
@@ -489,7 +527,8 @@ TEST_P(HqpProperties, LexicographicallyOptimalWithActiveLimitsAgainstIpopt) {
     Random rnd2(6);
     int with_active = 0;
     for (int trial = 0; trial < kProblems; ++trial) {
-      const ProblemSpec spec = limitedSpec(m.humanoid);
+      ProblemSpec spec = limitedSpec(m.humanoid);
+      spec.singular_damping = 0.0;  // exact levels
       Problem p = makeProblem(spec, rnd2);
       const Command& cmd = p.controller->update(p.state, 0.0);
       ASSERT_EQ(cmd.status, SolveStatus::Optimal) << cmd.message;
@@ -578,6 +617,7 @@ TEST(Tsid, EqualsHqpLevelByLevelWithoutInequalities) {
       ProblemSpec spec;
       spec.humanoid = m.humanoid;
       spec.regularization = 1e-10;
+      spec.singular_damping = 0.0;  // tsid's truncated pseudo-inverses are undamped
       spec.wrench_task = m.humanoid && trial % 2 == 0;
       Random copy = rnd;
       Problem h = makeProblem(spec, rnd);
@@ -616,7 +656,9 @@ TEST(Weighted, TopResidualFallsMonotonicallyTowardsHqpAsTheWeightRatioGrows) {
       auto weighted = Controller::fromConfig(ConfigNode::loadString(yaml, "w.yaml"));
       // HQP with its own (tiny, relative) damping, the default of its block (the file has only
       // solver.weighted): the weighted solver needs 1e-6 to stay well conditioned at ratio 1e6.
-      const std::string hqp_yaml = yaml;
+      // Its singularity-robust damping off: the strict optimum is the limit of the weights.
+      std::string hqp_yaml = yaml;
+      hqp_yaml.replace(hqp_yaml.find("solver: {type: weighted"), 23, "solver: {type: weighted, hqp: {singular_damping: 0}");
       auto hqp = Controller::fromConfig(ConfigNode::loadString(hqp_yaml, "w.yaml"), {"hqp", ""});
       const RobotState s = randomState(*weighted, m.humanoid, rnd);
       const Command& hqp_cmd = hqp->update(s, 0.0);

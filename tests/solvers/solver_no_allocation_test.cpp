@@ -3,6 +3,7 @@
 // feet with friction cones and CoP).
 #include <gtest/gtest.h>
 
+#include "hierarch/config/config_node.hpp"
 #include "hierarch/problem/controller.hpp"
 #include "support/allocation_counter.hpp"
 
@@ -26,6 +27,32 @@ long allocations(const std::string& config, const std::string& solver) {
 TEST(SolverNoAllocation, Hqp) {
   EXPECT_EQ(allocations("kuka_lwr4.yaml", "hqp"), 0);
   EXPECT_EQ(allocations("humanoid32_standing.yaml", "hqp"), 0);
+}
+
+// hqp near the straight-arm singularity of the KUKA, where the end
+// effector's level is damped (singular_value_filter.hpp: the bound, the Jacobi
+// SVD and the damping run at every step).
+TEST(SolverNoAllocation, HqpWithSingularDampingActive) {
+  const std::string yaml = "robot: {urdf: " + std::string(HIERARCH_CONFIGS_DIR) +
+                           "/../models/kuka_lwr4.urdf, base: fixed}\n"
+                           "tasks:\n"
+                           "  - {name: ee, type: cartesian, frame: lwr_ee, mode: position, target: [0.1, 0.0, 1.5], kp: 30, kd: 20}\n"
+                           "  - {name: posture, type: posture, kp: 30, kd: 20}\n"
+                           "constraints:\n  - {name: dynamics, type: equation-of-motion}\n"
+                           "  - {name: torques, type: torque-limits, limit: 2}\n"
+                           "levels: [[ee], [posture]]\nsolver: {type: hqp}\n";
+  auto controller = Controller::fromConfig(ConfigNode::loadString(yaml, "straight_arm.yaml"));
+  RobotState state = controller->initialState();
+  state.q.setZero();
+  state.q[3] = 1e-3;
+  EXPECT_EQ(controller->update(state, 0.0).status, SolveStatus::Optimal);
+  controller->update(state, 0.001);
+  test::startCountingAllocations();
+  for (int k = 0; k < 10; ++k) {
+    state.q[3] += 1e-4;
+    controller->update(state, 0.002 + 0.001 * k);
+  }
+  EXPECT_EQ(test::stopCountingAllocations(), 0);
 }
 
 TEST(SolverNoAllocation, Tsid) {

@@ -1,0 +1,66 @@
+#pragma once
+// A diagnostic trace of the HQP cascade (option `trace: FILE`): one CSV line
+// per control step and level with what decides the level's solution: the
+// singular values of the level's rows on the free directions (A_k Z) relative
+// to the rank threshold, the rank kept, whether the seen block had to be
+// damped for the backend, the refinement steps, the singular-robust damping
+// applied, and the inequality rows active after the level (row index and
+// side, in the controller's constraint order). Off by default; when on it
+// allocates (it is for measurements, not for the control loop).
+#include <Eigen/SVD>
+#include <cstdio>
+#include <string>
+
+#include "hierarch/spatial/spatial_vector.hpp"
+
+namespace hierarch::solvers {
+
+class HqpLevelTrace {
+ public:
+  HqpLevelTrace() = default;
+  HqpLevelTrace(const HqpLevelTrace&) = delete;
+  HqpLevelTrace& operator=(const HqpLevelTrace&) = delete;
+  ~HqpLevelTrace() {
+    if (file_) std::fclose(file_);
+  }
+
+  /// Opens (truncates) `path`; false when it cannot be written.
+  bool open(const std::string& path) {
+    file_ = std::fopen(path.c_str(), "w");
+    if (file_) std::fprintf(file_, "step,level,rows,free,rank,sigma_max,sigma_min_seen,sigma_first_unseen,threshold,seen_damped,refinements,sr_damping,active\n");
+    return file_ != nullptr;
+  }
+  bool on() const { return file_ != nullptr; }
+  void nextStep() { ++step_; }
+
+  /// Before the elimination: the singular values of A_k Z (m x r) and the threshold.
+  void levelRows(const Eigen::Ref<const MatrixX>& AZ, double threshold) {
+    sv_ = Eigen::JacobiSVD<MatrixX>(AZ).singularValues();
+    threshold_ = threshold;
+  }
+
+  /// After the level moved x: its outcome and the inequality rows at a bound.
+  void levelDone(int level, int rows, int free, int rank, bool seen_damped, int refinements, double sr_damping,
+                 const MatrixX& Ain, const VectorX& lower, const VectorX& upper, const VectorX& x) {
+    const double smax = sv_.size() ? sv_[0] : 0.0;
+    const double smin = rank > 0 && rank <= sv_.size() ? sv_[rank - 1] : 0.0;
+    const double sunseen = rank < sv_.size() ? sv_[rank] : 0.0;
+    std::fprintf(file_, "%ld,%d,%d,%d,%d,%.6e,%.6e,%.6e,%.6e,%d,%d,%.6e,", step_, level, rows, free, rank, smax, smin,
+                 sunseen, threshold_, seen_damped ? 1 : 0, refinements, sr_damping);
+    const VectorX ax = Ain * x;
+    for (int i = 0; i < ax.size(); ++i) {
+      const double tol = 1e-7 * (1.0 + Ain.row(i).norm() + std::abs(ax[i]));
+      if (ax[i] >= upper[i] - tol) std::fprintf(file_, "%d+ ", i);
+      if (ax[i] <= lower[i] + tol) std::fprintf(file_, "%d- ", i);
+    }
+    std::fprintf(file_, "\n");
+  }
+
+ private:
+  std::FILE* file_ = nullptr;
+  long step_ = 0;
+  VectorX sv_;
+  double threshold_ = 0.0;
+};
+
+}  // namespace hierarch::solvers
