@@ -211,7 +211,7 @@ class HqpSolver final : public HierarchySolver {
       out.failed_level = static_cast<int>(l);
       if (!solveLevel(level, r, rank, scale_h, out, worst)) return;
       if (trace_.on())
-        trace_.levelDone(static_cast<int>(l), m, r, rank, seen_damped_, refinements_, sr_damping_, Ain_, lower_, upper_, x_);
+        trace_.levelDone(static_cast<int>(l), m, r, rank, seen_damped_, refinements_, sr_damping_, refused_levels_, Ain_, lower_, upper_, x_);
       // Lower levels move only in this level's null space: its residual stays.
       c0 += rank;
     }
@@ -343,6 +343,21 @@ class HqpSolver final : public HierarchySolver {
       fail(out, s, reported == status ? toString(status) : "numerical-error: the level QP reported infeasible although z = 0 is feasible");
       return false;
     }
+    // A backend's "optimal" point is checked before it moves x: one that
+    // violates the level's inequalities (seen: 473 scaled on a humanoid
+    // least-norm level, 1e6 N m against |tau| <= 2 on a K3 level) is not
+    // taken; the level stays unsolved (z = 0: the higher levels keep their
+    // residuals, and x stays where they left it, within the bounds to their
+    // QPs' accuracy). The step's status is unchanged: the command is the
+    // solution of the levels above, which the Controller may use (an
+    // iteration-limit would send it to its fallback). (Seen on a humanoid
+    // least-norm level whose z = 0 was outside a bound by more than the 1e-7
+    // that setInequalities() forgives: the backend should have said
+    // infeasible.)
+    if (!level.result.x.allFinite() || qpConstraintViolation(p, level.result.x) > kAcceptedViolation) {
+      ++refused_levels_;
+      return true;
+    }
     x_.noalias() += Zr * level.result.x.head(r);
     return true;
   }
@@ -395,6 +410,8 @@ class HqpSolver final : public HierarchySolver {
   // Damping of a level's seen directions when their curvature is too small for
   // the backend's Cholesky (relative to the level's scale; see solveLevel()).
   static constexpr double kSeenDamping = 1e-12;
+  // Largest scaled violation (qpConstraintViolation) of a level QP's result that is accepted.
+  static constexpr double kAcceptedViolation = 1e-4;
   double regularization_ = 1e-9, rank_tolerance_ = 1e-7;
   int refinement_steps_ = 3;
   // Singularity-robust damping (singular_value_filter.hpp), relative to each level's scale.
@@ -402,6 +419,7 @@ class HqpSolver final : public HierarchySolver {
   double singular_damping_ = kDefaultSingularDamping, singular_threshold_ = kDefaultSingularThreshold;
   double sr_damping_ = 0.0;
   solvers::SingularValueFilter filter_;
+  long refused_levels_ = 0;  // level QP points refused since configure() (finishStep; the trace's `refused`)
   bool seen_damped_ = false;  // the last level's diagnostics (trace)
   int refinements_ = 0;
   solvers::HqpLevelTrace trace_;

@@ -3,8 +3,9 @@
 // per control step and level with what decides the level's solution: the
 // singular values of the level's rows on the free directions (A_k Z) relative
 // to the rank threshold, the rank kept, whether the seen block had to be
-// damped for the backend, the refinement steps, the singular-robust damping
-// applied, and the inequality rows active after the level (row index and
+// damped for the backend, the refinement steps, the largest singularity-robust
+// damping lambda_i^2 applied, the level QP points refused so far (outside
+// their inequalities), and the inequality rows active after the level (row index and
 // side, in the controller's constraint order). Off by default; when on it
 // allocates (it is for measurements, not for the control loop).
 #include <Eigen/SVD>
@@ -27,7 +28,7 @@ class HqpLevelTrace {
   /// Opens (truncates) `path`; false when it cannot be written.
   bool open(const std::string& path) {
     file_ = std::fopen(path.c_str(), "w");
-    if (file_) std::fprintf(file_, "step,level,rows,free,rank,sigma_max,sigma_min_seen,sigma_first_unseen,threshold,seen_damped,refinements,sr_damping,active\n");
+    if (file_) std::fprintf(file_, "step,level,rows,free,rank,sigma_max,sigma_min_seen,sigma_first_unseen,threshold,seen_damped,refinements,sr_damping,refused,active\n");
     return file_ != nullptr;
   }
   bool on() const { return file_ != nullptr; }
@@ -41,12 +42,12 @@ class HqpLevelTrace {
 
   /// After the level moved x: its outcome and the inequality rows at a bound.
   void levelDone(int level, int rows, int free, int rank, bool seen_damped, int refinements, double sr_damping,
-                 const MatrixX& Ain, const VectorX& lower, const VectorX& upper, const VectorX& x) {
+                 long refused, const MatrixX& Ain, const VectorX& lower, const VectorX& upper, const VectorX& x) {
     const double smax = sv_.size() ? sv_[0] : 0.0;
     const double smin = rank > 0 && rank <= sv_.size() ? sv_[rank - 1] : 0.0;
     const double sunseen = rank < sv_.size() ? sv_[rank] : 0.0;
-    std::fprintf(file_, "%ld,%d,%d,%d,%d,%.6e,%.6e,%.6e,%.6e,%d,%d,%.6e,", step_, level, rows, free, rank, smax, smin,
-                 sunseen, threshold_, seen_damped ? 1 : 0, refinements, sr_damping);
+    std::fprintf(file_, "%ld,%d,%d,%d,%d,%.6e,%.6e,%.6e,%.6e,%d,%d,%.6e,%ld,", step_, level, rows, free, rank, smax, smin,
+                 sunseen, threshold_, seen_damped ? 1 : 0, refinements, sr_damping, refused);
     const VectorX ax = Ain * x;
     for (int i = 0; i < ax.size(); ++i) {
       const double tol = 1e-7 * (1.0 + Ain.row(i).norm() + std::abs(ax[i]));

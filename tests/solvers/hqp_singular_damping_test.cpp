@@ -18,6 +18,8 @@
 #include "../../solvers/hqp/singular_value_filter.hpp"
 #include "hierarch/config/config_node.hpp"
 #include "hierarch/problem/controller.hpp"
+#include "hierarch/qp/qp_backend.hpp"
+#include "hierarch/registry/plugin_registry.hpp"
 #include "support/test_models.hpp"
 
 namespace hierarch {
@@ -189,6 +191,39 @@ TEST(HqpSingularDamping, TraceWritesOneLinePerLevel) {
   EXPECT_EQ(field(lines[1], 1), 0.0);    // level 0
   EXPECT_EQ(field(lines[2], 1), 1.0);    // level 1
   std::filesystem::remove(path);
+}
+
+// --- A level QP's point is checked before it moves x ---------------------------
+
+/// A backend that reports "optimal" for a point far outside the inequalities.
+class LyingQp final : public QpBackend {
+ public:
+  const char* name() const override { return "lying"; }
+  void reserve(int, int, int) override {}
+  QpStatus solve(const QpProblem& problem, QpResult& result) override {
+    result.x = Eigen::VectorXd::Constant(problem.g.size(), 1e6);
+    result.status = QpStatus::Optimal;
+    result.iterations = 1;
+    return result.status;
+  }
+};
+
+// The refused level is left unsolved (z = 0): x stays where the hard
+// equalities put it, within the (wide) torque bound, and the Controller keeps
+// the solver's command.
+TEST(HqpLevelCheck, AnOptimalPointThatViolatesTheInequalitiesIsRefused) {
+  PluginRegistry::global().addQpBackend("lying", [](const ConfigNode&) { return std::make_unique<LyingQp>(); });
+  const std::string yaml = "robot: {urdf: " + test::projectModel("kuka_lwr4") +
+                           ", base: fixed}\n"
+                           "tasks:\n  - {name: posture, type: posture, kp: 30, kd: 20}\n"
+                           "constraints:\n  - {name: dynamics, type: equation-of-motion}\n"
+                           "  - {name: torques, type: torque-limits, limit: 1000}\n"
+                           "levels: [[posture]]\nsolver: {type: hqp}\nqp: {type: lying}\n";
+  auto c = Controller::fromConfig(ConfigNode::loadString(yaml, "lying.yaml"));
+  const Command& cmd = c->update(c->initialState(), 0.0);
+  EXPECT_EQ(cmd.status, SolveStatus::Optimal) << cmd.message;
+  EXPECT_LE(cmd.tau.cwiseAbs().maxCoeff(), 1000.0);
+  EXPECT_LT(cmd.qdd.cwiseAbs().maxCoeff(), 1e3);  // not the backend's 1e6
 }
 
 }  // namespace
