@@ -3,8 +3,10 @@
 # from the runs' events.csv and log.csv).
 # Run:  build/bin/hierarch sandbox sweep sandbox/sweeps/k2_solvers.yaml
 scenario: ../scenarios/k2_contact_force.yaml
-grid:
-  controller.solver.type: [ghc, hqp]
+cases:
+  - {controller.solver.type: ghc}
+  - {controller.solver.type: hqp}
+  - {controller.solver.type: hqp, controller.solver.hqp: {singular_damping: 0}}   # exact levels (before issue 14 part 3)
 metrics:
   - contact_force_rms_error
   - max_abs_joint_velocity

@@ -1,10 +1,14 @@
-# docs/results.md, K3, "HQP jerk is ~650x GHC's": what the HQP jerk on the
-# fixed-target K3 does with the torque bound |tau| <= 200 instead of 2, with
-# HQP's damping of unseen directions (`regularization`, default 1e-9; 0.01 in
-# the runs of the former K3 table) and with its `rank_tolerance` (default
-# 1e-7). k3_controller.yaml has no `hqp:` block: `{}` is HQP's defaults. The
-# experimental Tikhonov damping of the seen directions quoted there is not in
-# the code (not kept) and has no case here.
+# docs/results.md, K3, "Why HQP chattered": the HQP integrated jerk on the
+# fixed-target K3 against HQP's options, with the shipped torque bound
+# |tau| <= 2 and with |tau| <= 200: the singularity-robust damping of the
+# weakly seen directions (singular_damping = lambda_max, singular_threshold =
+# eps, both relative to each level's scale; default 0.1 / 0.1; 0 = exact
+# levels, the former behaviour), the damping of the unseen directions without
+# its proximal refinement (regularization, refinement_steps: smoother, no
+# longer exact under active bounds; see k1_hqp_options.yaml for its cost on
+# K1), and the former diagnostics (regularization 0.01, rank_tolerance 0.1)
+# with the damping off. k3_controller.yaml has no `hqp:` block: `{}` is HQP's
+# defaults.
 # Run:  build/bin/hierarch sandbox sweep sandbox/sweeps/k3_hqp_diagnostics.yaml
 scenario: ../scenarios/k3_ghc_vs_hqp.yaml
 cases:
@@ -12,16 +16,14 @@ cases:
   - {controller.solver.type: hqp, controller.constraints.2.limit: 200}   # |tau| <= 200 instead of 2
 grid:
   controller.solver.hqp:
+    - {singular_damping: 0}
     - {}
-    - {rank_tolerance: 1.0e-4}
-    - {rank_tolerance: 1.0e-3}
-    - {rank_tolerance: 1.0e-2}
-    - {rank_tolerance: 1.0e-1}
-    - {regularization: 0.01}
-    - {regularization: 0.01, rank_tolerance: 1.0e-4}
-    - {regularization: 0.01, rank_tolerance: 1.0e-3}
-    - {regularization: 0.01, rank_tolerance: 1.0e-2}
-    - {regularization: 0.01, rank_tolerance: 1.0e-1}
+    - {singular_damping: 0.05, singular_threshold: 0.05}
+    - {singular_damping: 0.2, singular_threshold: 0.2}
+    - {regularization: 1.0e-4, refinement_steps: 0}
+    - {regularization: 1.0e-2, refinement_steps: 0}
+    - {singular_damping: 0, regularization: 0.01}
+    - {singular_damping: 0, rank_tolerance: 1.0e-1}
 metrics:
   - integrated_jerk_total
   - phases.1.steady_state_error.end_effector

@@ -142,8 +142,10 @@ TEST(ControllerRecovery, ViableJointLimitsKeepAClosedLoopAgainstTheLimitsFeasibl
     EXPECT_EQ(viable.failed, 0);
     EXPECT_LT(viable.worst_excursion, 1e-6);
     const LoopOutcome one_period = runAgainstTheLimits("one-period", solver);
-    // The paper's one-period bound reaches the limits at speed and then asks for the impossible.
-    EXPECT_GT(one_period.failed, 100);
+    // The paper's one-period bound reaches the limits at speed and then asks for the impossible
+    // (measured: weighted 325 steps; hqp 19 with its singularity-robust damping, which slows the
+    // arm near the straight-up singularity, 552 with exact levels, singular_damping: 0).
+    EXPECT_GT(one_period.failed, 10);
     std::printf("%s: one-period limits: %d of 3000 steps not solved as posed\n", solver, one_period.failed);
   }
 }
