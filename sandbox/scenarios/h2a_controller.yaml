@@ -22,6 +22,7 @@ tasks:
     kd: 13
   - name: posture
     type: posture              # the initial (zero) configuration
+    weight: 1.0e-3             # used by --solver weighted only (tsid: the levels)
     kp: 20
     kd: 9
 
@@ -44,3 +45,10 @@ solver:
     force_distribution: momentum
     angular_momentum_gain: 2.0
     moment_weight: 1.0e4
+  # Under --solver weighted (H5's solver comparison): with the posture at
+  # weight 1 and w_w = w_r = 1e-6 the QP reached the active-set backend's
+  # conditioning limit at t = 0.013 s and the robot fell; the posture's weight
+  # 1e-3 (above) or this small wrench regularisation each avoid it
+  # (docs/solvers.md, weighted).
+  weighted:
+    wrench_regularization: 1.0e-12

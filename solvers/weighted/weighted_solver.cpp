@@ -3,7 +3,10 @@
 // with the task weights read at every step, so that changing a weight over
 // time gives a smooth transition between behaviours.
 //
-// YAML (block solver.weighted): regularization: w_r (default 1e-6, > 0).
+// YAML (block solver.weighted): regularization: w_r (default 1e-6, > 0) on
+// qdd and tau; wrench_regularization: w_w (default w_r, > 0) on the contact
+// wrenches (a floating base standing on its feet needs w_w << w_r, as ghc:
+// docs/solvers.md).
 // The top-level `levels` are not used (a warning says so).
 #include "hierarch/problem/hierarchy_solver.hpp"
 #include "hierarch/qp/least_squares_term.hpp"
@@ -15,9 +18,12 @@ namespace {
 class WeightedSolver final : public HierarchySolver {
  public:
   explicit WeightedSolver(const SolverSetup& setup)
-      : nx_(setup.layout.size()), levels_given_(setup.levels_given), make_qp_(setup.make_qp) {
+      : nx_(setup.layout.size()), nw_(setup.layout.numWrenches()), levels_given_(setup.levels_given),
+        make_qp_(setup.make_qp) {
     regularization_ = setup.config.get<double>("regularization", 1e-6);
     if (!(regularization_ > 0.0)) setup.config.failAt("regularization", "must be positive (it keeps the QP strictly convex)");
+    wrench_regularization_ = setup.config.get<double>("wrench_regularization", regularization_);
+    if (!(wrench_regularization_ > 0.0)) setup.config.failAt("wrench_regularization", "must be positive");
     qp_ = make_qp_();
   }
 
@@ -41,6 +47,7 @@ class WeightedSolver final : public HierarchySolver {
     // 1/2 x^T H x + g^T x  ==  sum w |A x - b|^2 + w_r |x|^2  (up to a constant)
     problem_.H.setZero();
     problem_.H.diagonal().setConstant(2.0 * regularization_);
+    problem_.H.diagonal().tail(nw_).setConstant(2.0 * wrench_regularization_);
     problem_.g.setZero();
     for (const Task* t : tasks) {
       const double w = t->weight();
@@ -67,9 +74,9 @@ class WeightedSolver final : public HierarchySolver {
   }
 
  private:
-  int nx_;
+  int nx_, nw_;
   bool levels_given_ = false;
-  double regularization_ = 1e-6;
+  double regularization_ = 1e-6, wrench_regularization_ = 1e-6;
   std::function<std::unique_ptr<QpBackend>()> make_qp_;
   std::unique_ptr<QpBackend> qp_;
   QpProblem problem_;

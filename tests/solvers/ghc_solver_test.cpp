@@ -453,7 +453,8 @@ TEST_P(GhcProperties, OptimumEqualsADenseReferenceSolvedByIpopt) {
 // like the accelerations (w_r = 1e-6 on both), the optimum trades a fall for
 // smaller normal forces through the tasks' free directions (each costs only
 // w_r); wrench_regularization 1e-12 removes that (docs/solvers.md, ghc).
-std::unique_ptr<Controller> standingHumanoid(const std::string& wrench_regularization) {
+std::unique_ptr<Controller> standingHumanoid(const std::string& wrench_regularization,
+                                             const std::string& solver = "ghc") {
   std::ostringstream y;
   y << "robot: {urdf: " << test::projectModel("humanoid32") << ", base: floating}\n"
     << "control_period: 0.001\n"
@@ -472,14 +473,20 @@ std::unique_ptr<Controller> standingHumanoid(const std::string& wrench_regulariz
     << "  - {name: left_friction, type: friction-cone, contact: left_foot, mu: 0.6, facets: 4}\n"
     << "  - {name: right_friction, type: friction-cone, contact: right_foot, mu: 0.6, facets: 4}\n"
     << "levels: [[com], [rh, lh], [rh_ori], [posture]]\n"
-    << "solver: {type: ghc, ghc: {regularization: 1.0e-6"
+    << "solver: {type: " << solver << ", " << solver << ": {regularization: 1.0e-6"
     << wrench_regularization << "}}\n";
   return Controller::fromConfig(ConfigNode::loadString(y.str(), "standing.yaml"));
 }
 
-TEST(GhcFloatingBase, SmallWrenchRegularizationKeepsAStandingRobotAtRest) {
+// The same set-up under the weighted solver (its wrench_regularization,
+// docs/solvers.md): there q̈ itself is regularised and every task sees all of
+// it, so the default does not unload the feet either; both hold the robot.
+class FloatingBaseWrenchRegularization : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(FloatingBaseWrenchRegularization, SmallWrenchRegularizationKeepsAStandingRobotAtRest) {
+  const std::string solver = GetParam();
   for (const bool small : {false, true}) {
-    auto c = standingHumanoid(small ? ", wrench_regularization: 1.0e-12" : "");
+    auto c = standingHumanoid(small ? ", wrench_regularization: 1.0e-12" : "", solver);
     const Command& cmd = c->update(c->initialState(), 0.0);
     ASSERT_EQ(cmd.status, SolveStatus::Optimal) << cmd.message;
     double fz = 0.0;
@@ -490,7 +497,7 @@ TEST(GhcFloatingBase, SmallWrenchRegularizationKeepsAStandingRobotAtRest) {
       const Task& t = c->task(hand);
       worst_hand = std::max(worst_hand, (t.matrix().leftCols(c->model().nv) * cmd.qdd - t.vector()).norm());
     }
-    if (small) {
+    if (small || solver == "weighted") {
       EXPECT_LT(cmd.qdd.cwiseAbs().maxCoeff(), 1e-3);
       EXPECT_NEAR(fz, weight, 1e-3 * weight);
       EXPECT_LT(worst_hand, 1e-3);
@@ -500,8 +507,10 @@ TEST(GhcFloatingBase, SmallWrenchRegularizationKeepsAStandingRobotAtRest) {
       EXPECT_GT(worst_hand, 1.0);
     }
   }
-  EXPECT_THROW(standingHumanoid(", wrench_regularization: 0"), ConfigError);
+  EXPECT_THROW(standingHumanoid(", wrench_regularization: 0", solver), ConfigError);
 }
+
+INSTANTIATE_TEST_SUITE_P(Solvers, FloatingBaseWrenchRegularization, ::testing::Values("ghc", "weighted"));
 
 INSTANTIATE_TEST_SUITE_P(Models, GhcProperties, ::testing::Values(kKuka, kHumanoid),
                          [](const ::testing::TestParamInfo<Robot>& info) { return info.param.model; });
