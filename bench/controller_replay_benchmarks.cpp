@@ -105,6 +105,9 @@ void registerReplays() {
       {"h2b_arms_on_table/tsid", "h2b_arms_on_table.yaml", ""},
       {"h3_min_torque_f0/tsid", "h3_min_torque_f0.yaml", ""},
       {"k1_priority_switching/ghc", "k1_priority_switching.yaml", ""},
+      // The paper's single QP: what the strict cascade costs where bounds are active.
+      {"k1_priority_switching/ghc-paper", "k1_priority_switching.yaml", "",
+       "controller.solver.ghc.under_active_bounds=paper"},
       {"k3_ghc_vs_hqp/ghc", "k3_ghc_vs_hqp.yaml", ""},
       {"k3_ghc_vs_hqp/hqp", "k3_ghc_vs_hqp.yaml", "hqp"},
   };
