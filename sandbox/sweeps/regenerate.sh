@@ -5,7 +5,8 @@
 # log.csv; sweep.csv, sweep.md), then writes OUT/tables.md, every sweep's
 # table under its name. Each number of those tables is a metric of a case's
 # metrics.json (the case's command.txt reruns it alone), but for the H1 rows of
-# h1_contact_windows.py, computed from the H1 runs' log.csv and events.csv.
+# h1_contact_windows.py and the K2 rows of k2_contact_rows.py, computed from
+# the runs' log.csv and events.csv.
 #   sandbox/sweeps/regenerate.sh [OUT] [HIERARCH] [SWEEP.yaml ...]
 # OUT defaults to sandbox-out/sweeps, HIERARCH to build/bin/hierarch; JOBS=N
 # (environment) runs N cases at once (default: each sweep's `jobs:`, 2).
@@ -33,6 +34,11 @@ for sweep in "${sweeps[@]}"; do
     *) echo "FAILED  $name (bad input or no table; see $out/$name.txt)"; status=1 ;;
   esac
   { echo; echo "## $name"; echo; [[ -f "$out/$name/sweep.md" ]] && cat "$out/$name/sweep.md" || echo "(no table: see $name.txt)"; } >> "$tables"
+  # K2: the rows metrics.json has no key for, from the runs' events.csv and log.csv.
+  if [[ "$name" == k2_solvers ]] && compgen -G "$out/$name/0*/log.csv" > /dev/null; then
+    { echo; echo "\`sandbox/sweeps/k2_contact_rows.py $out/$name/0*\`:"; echo;
+      python3 "$here/k2_contact_rows.py" "$out/$name"/0*/; } >> "$tables" || status=1
+  fi
   # H1: the rows metrics.json has no key for, from the runs' log.csv and events.csv.
   if [[ "$name" == h1_quasistatic || "$name" == h1_icub_quasistatic ]] && compgen -G "$out/$name/0*/log.csv" > /dev/null; then
     { echo; echo "\`sandbox/sweeps/h1_contact_windows.py $out/$name/0*\`:"; echo;
