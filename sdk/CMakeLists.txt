@@ -46,6 +46,9 @@ add_library(hierarch SHARED
   # QP layer
   src/qp/qp_problem.cpp
   src/qp/active_set_qp.cpp
+  src/qp/active_set_factorisation.cpp
+  src/qp/active_set_hotstart.cpp
+  src/qp/active_set_refinement.cpp
   src/qp/builtin_qp_backends.cpp
   src/qp/qp_options_reader.cpp
 )

@@ -148,6 +148,8 @@ endif()
 # QP backends: active-set (built in), ipopt and nlopt (plugins, through the registry).
 hierarch_test(qp_backends_test qp/qp_backends_test.cpp)
 hierarch_test(least_squares_term_test qp/least_squares_term_test.cpp)
+hierarch_test(active_set_hotstart_test qp/active_set_hotstart_test.cpp)
+hierarch_test(active_set_accuracy_test qp/active_set_accuracy_test.cpp)
 add_dependencies(qp_backends_test hierarch_plugin_qp_ipopt hierarch_plugin_qp_nlopt)
 hierarch_allocation_test(qp_no_allocation_test qp/qp_no_allocation_test.cpp)
 

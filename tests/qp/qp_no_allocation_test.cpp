@@ -1,6 +1,7 @@
 // The active-set QP backend does not touch the heap in solve() after
-// reserve(n, n_eq, n_in), for any problem up to those sizes (cold, warm
-// started, infeasible, at the iteration limit), provided the QpResult is
+// reserve(n, n_eq, n_in), for any problem up to those sizes (cold, hot,
+// refactorised, fallen back, infeasible, at the iteration limit, dense or
+// profile factorisation), provided the QpResult is
 // reused (tests/support/allocation_counter.cpp interposes the C allocator).
 #include <gtest/gtest.h>
 
@@ -78,6 +79,56 @@ TEST(QpNoAllocation, IterationLimitAndColdStartsToo) {
   for (Case& c : all) qp.solve(c.problem, c.result);
   EXPECT_EQ(hierarch::test::stopCountingAllocations(), 0);
   EXPECT_EQ(all.front().result.status, QpStatus::IterationLimit);
+}
+
+// The hotstart paths: for each size, a sequence of neighbours with the same
+// matrices (hot), with H and A moved (refactorised), an infeasible one (the
+// hotstart falls back to the cold solve), with dense and profile (diagonal H)
+// factorisations; all after reserve().
+TEST(QpNoAllocation, HotstartPathsDoNotAllocate) {
+  std::mt19937 rng(23);
+  std::vector<Case> sequence;
+  const int sizes[][3] = {{300, 30, 150}, {100, 18, 76}, {40, 4, 40}};
+  for (const auto& s : sizes) {
+    for (bool diagonal : {false, true}) {
+      test::RandomQpSpec spec;
+      spec.n = s[0];
+      spec.n_eq = s[1];
+      spec.n_in = s[2];
+      spec.diagonal_hessian = diagonal;
+      Case c{test::randomKnownQp(rng, spec).problem, QpResult(), QpStatus::Optimal};
+      for (int k = 0; k < 4; ++k) {
+        sequence.push_back(c);
+        c.problem.g *= 1.001;
+        c.problem.l.array() += 1e-3;
+        c.problem.u.array() += 1e-3;
+      }
+      c.problem.H.diagonal() *= 1.001;
+      c.problem.A *= 1.0001;
+      sequence.push_back(c);
+      Case bad = c;  // Bounds against the equalities: the hotstart fails, then the cold solve.
+      bad.problem.lb.setConstant(-1e-3);
+      bad.problem.ub.setConstant(1e-3);
+      bad.problem.b_eq.setConstant(100.0);
+      bad.expected = QpStatus::Infeasible;
+      sequence.push_back(bad);
+      sequence.push_back(c);
+      sequence.push_back(c);
+    }
+  }
+  for (Case& c : sequence) {
+    c.result.x.resize(c.problem.numVariables());
+    c.result.message.reserve(256);
+  }
+  ActiveSetQp qp;
+  qp.reserve(300, 30, 150);
+  hierarch::test::startCountingAllocations();
+  for (Case& c : sequence) qp.solve(c.problem, c.result);
+  EXPECT_EQ(hierarch::test::stopCountingAllocations(), 0);
+  for (const Case& c : sequence) EXPECT_EQ(c.result.status, c.expected) << c.result.message;
+  EXPECT_GE(qp.startCounts().hot, 6 * 4);
+  EXPECT_GE(qp.startCounts().refactorised, 6);
+  EXPECT_GE(qp.startCounts().fallbacks, 6);
 }
 
 // A bigger problem than reserved still solves (it reserves, once).

@@ -23,25 +23,15 @@
 #include <cstdio>
 #include <limits>
 
+#include "active_set_detail.hpp"
+
 namespace hierarch {
 
+using active_set::kDependence;
+using active_set::kInf;
+using active_set::kWaive;
+
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// A candidate normal counts as linearly dependent on the active normals when
-// the part of L^-1 n_p orthogonal to L^-1 N is below this fraction of L^-1 n_p
-// (the sine of the angle between them in the H^-1 metric).
-constexpr double kDependence = 1e-10;
-
-// A Cholesky pivot below this fraction of the largest diagonal entry of H
-// means H is not (numerically) positive definite.
-constexpr double kPivot = 1e-13;
-
-// A violated constraint that depends on the active ones is waived (taken as
-// satisfied) when its violation is below this multiple of the slack it
-// inherits from them (see waiveThreshold()).
-constexpr double kWaive = 1e3;
 
 // Assigns without growing the string when its capacity suffices (real-time paths).
 void setMessage(std::string& message, const char* text) { message.assign(text); }
@@ -134,8 +124,13 @@ void ActiveSetQp::reserve(int n, int n_eq, int n_in) {
   active_.assign(static_cast<std::size_t>(n) + 1, -1);
   active_is_eq_.assign(static_cast<std::size_t>(n) + 1, 0);
   is_active_.assign(static_cast<std::size_t>(n_eq) + 2 * static_cast<std::size_t>(n_in) + 2 * n, 0);
-  warm_.assign(static_cast<std::size_t>(n), -1);
-  warm_count_ = 0;
+  s_.setZero(n);
+  y_.setZero(n);
+  x_backup_.setZero(n);
+  H_kept_.setZero(n, n);
+  A_eq_kept_.setZero(n_eq, n);
+  A_kept_.setZero(n_in, n);
+  kept_ = false;
   q_ = 0;
 }
 
@@ -317,10 +312,7 @@ ActiveSetQp::AddOutcome ActiveSetQp::addConstraint(int id, bool equality) {
     // r = R^-1 d1 (back substitution, column oriented).
     auto r = r_.head(q);
     r = d_.head(q);
-    for (int k = q - 1; k >= 0; --k) {
-      r(k) /= R_(k, k);
-      if (k > 0) r.head(k) -= r(k) * R_.col(k).head(k);
-    }
+    solveR(r_);
 
     // An equality depending on the active ones (only equalities are active in
     // the equality phase) is implied or contradicts them.
@@ -381,9 +373,8 @@ ActiveSetQp::AddOutcome ActiveSetQp::addConstraint(int id, bool equality) {
 }
 
 // The most violated inequality side that is not active (-1: none), by
-// distance -s / |n| among those with -s > violationThreshold. warm_only:
-// among the remembered active set only.
-int ActiveSetQp::mostViolated(bool warm_only) {
+// distance -s / |n| among those with -s > violationThreshold.
+int ActiveSetQp::mostViolated() {
   int best = -1;
   double best_distance = 0.0;
   const auto consider = [&](int id, double s, double norm, double b) {
@@ -395,17 +386,6 @@ int ActiveSetQp::mostViolated(bool warm_only) {
       best = id;
     }
   };
-  if (warm_only) {
-    for (int w = 0; w < warm_count_; ++w) {
-      const int id = warm_[w];
-      if (id >= n_eq_ + 2 * n_in_ && !has_bounds_) continue;
-      if (is_active_[id] || isEqualityLike(id)) continue;
-      const double b = rhs(id);
-      if (!std::isfinite(b)) continue;
-      consider(id, slack(id), normalNorm(id), b);
-    }
-    return best;
-  }
   const Eigen::VectorXd& x = *x_;
   if (n_in_ > 0) {
     ax_.head(n_in_).noalias() = p_->A * x;
@@ -429,33 +409,6 @@ int ActiveSetQp::mostViolated(bool warm_only) {
   return best;
 }
 
-// H = U^T U (L = U^T). False: H not positive definite. It exploits H's
-// profile (skyline): with f_j the first non-zero row of column j (upper
-// triangle), U(i, j) = 0 for i < f_j, so a QP whose Hessian is made of
-// independent blocks (GHC: one per task) costs the sum of its blocks' cubes,
-// not the cube of their sum, and so do the substitutions with U.
-bool ActiveSetQp::factorise() {
-  const int n = n_;
-  const Eigen::MatrixXd& H = p_->H;
-  double max_diag = 0.0;
-  for (int j = 0; j < n; ++j) max_diag = std::max(max_diag, std::abs(H(j, j)));
-  const double min_pivot = kPivot * max_diag;
-  for (int j = 0; j < n; ++j) {
-    int f = 0;
-    while (f < j && H(f, j) == 0.0) ++f;
-    first_[j] = f;
-    U_.col(j).head(f).setZero();
-    for (int i = f; i < j; ++i) {
-      const int k0 = std::max(f, first_[i]);
-      U_(i, j) = (H(i, j) - U_.col(i).segment(k0, i - k0).dot(U_.col(j).segment(k0, i - k0))) / U_(i, i);
-    }
-    const double pivot = H(j, j) - U_.col(j).segment(f, j - f).squaredNorm();
-    if (!(pivot > min_pivot) || max_diag == 0.0) return false;
-    U_(j, j) = std::sqrt(pivot);
-  }
-  return true;
-}
-
 // 1/2 x^T H x + g^T x over H's profile (upper triangle, as factorised):
 // x^T H x = sum_j H_jj x_j^2 + 2 sum_j x_j sum_{f_j <= i < j} H_ij x_i.
 double ActiveSetQp::profileObjective(const Eigen::VectorXd& x) const {
@@ -469,11 +422,44 @@ double ActiveSetQp::profileObjective(const Eigen::VectorXd& x) const {
   return value;
 }
 
+// The largest scaled residual |n^T x - b| / max(1, |n| + |b|) of the working set.
+double ActiveSetQp::activeResidual() const {
+  double worst = 0.0;
+  for (int k = 0; k < q_; ++k) {
+    const int id = active_[k];
+    worst = std::max(worst, std::abs(slack(id)) / std::max(1.0, normalNorm(id) + std::abs(rhs(id))));
+  }
+  return worst;
+}
+
+// u = R^-1 u in place on the first q entries (back substitution, by columns).
+void ActiveSetQp::solveR(Eigen::VectorXd& v) const {
+  for (int k = q_ - 1; k >= 0; --k) {
+    v(k) /= R_(k, k);
+    if (k > 0) v.head(k) -= v(k) * R_.col(k).head(k);
+  }
+}
+
+// v = R^-T v in place on the first q entries (forward substitution with R^T).
+void ActiveSetQp::solveRTransposed(Eigen::VectorXd& v) const {
+  for (int i = 0; i < q_; ++i) {
+    const double dot = i > 0 ? R_.col(i).head(i).dot(v.head(i)) : 0.0;
+    v(i) = (v(i) - dot) / R_(i, i);
+  }
+}
+
+void ActiveSetQp::computeNorms() {
+  for (int i = 0; i < n_eq_; ++i) norm_eq_(i) = p_->A_eq.row(i).norm();
+  for (int i = 0; i < n_in_; ++i) norm_in_(i) = p_->A.row(i).norm();
+}
+
 QpStatus ActiveSetQp::solve(const QpProblem& problem, QpResult& result) {
   result.iterations = 0;
   result.objective = 0.0;
-  if (!validateQpProblem(problem, result)) return result.status;
-
+  if (!validateQpProblem(problem, result)) {
+    kept_ = false;
+    return result.status;
+  }
   const int n = problem.numVariables();
   const int n_eq = problem.numEqualities();
   const int n_in = problem.numInequalities();
@@ -485,59 +471,64 @@ QpStatus ActiveSetQp::solve(const QpProblem& problem, QpResult& result) {
   n_ = n;
   n_eq_ = n_eq;
   n_in_ = n_in;
-  q_ = 0;
   iterations_ = 0;
   has_bounds_ = problem.lb.size() != 0;
   tol_ = options.tolerance > 0.0 ? options.tolerance : 1e-9;
-  const bool warm = warm_start && warm_count_ > 0 && warm_n_ == n && warm_eq_ == n_eq && warm_in_ == n_in;
-  if (!warm) warm_count_ = 0;
-  std::fill(is_active_.begin(), is_active_.begin() + n_eq + 2 * n_in + 2 * n, 0);
-
-  const auto finish = [&](QpStatus status, const char* message) {
-    result.status = status;
-    result.iterations = iterations_;
-    result.objective = profileObjective(result.x);
-    if (message == nullptr)
-      result.message.clear();
-    else
-      setMessage(result.message, message);
-    if (status == QpStatus::Optimal) {
-      warm_count_ = 0;
-      for (int k = 0; k < q_; ++k)
-        if (!active_is_eq_[k]) warm_[warm_count_++] = active_[k];
-      warm_n_ = n;
-      warm_eq_ = n_eq;
-      warm_in_ = n_in;
-    } else {
-      warm_count_ = 0;
-    }
-    p_ = nullptr;
-    x_ = nullptr;
-    return status;
-  };
-
   if (result.x.size() != n) result.x.resize(n);
+  const std::size_t num_ids = static_cast<std::size_t>(n_eq) + 2 * static_cast<std::size_t>(n_in) + 2 * n;
+  std::fill(is_active_.begin(), is_active_.begin() + num_ids, 0);
+
+  int spent = 0;  // Iterations of a hotstart that fell back.
+  QpStatus status = QpStatus::NumericalError;
+  if (canHotstart()) {
+    if (solveHot(result, status)) {
+      p_ = nullptr;
+      x_ = nullptr;
+      return status;
+    }
+    ++counts_.fallbacks;
+    spent = iterations_;
+    std::fill(is_active_.begin(), is_active_.begin() + num_ids, 0);
+  } else {
+    ++counts_.cold;
+  }
+  status = solveCold(result);
+  result.iterations += spent;
+  p_ = nullptr;
+  x_ = nullptr;
+  return status;
+}
+
+// From scratch: factorise H, x = -H^-1 g, the equalities, then the inequalities.
+QpStatus ActiveSetQp::solveCold(QpResult& result) {
   Eigen::VectorXd& x = result.x;
+  q_ = 0;
+  iterations_ = 0;
+  hot_since_rebuild_ = 0;
+  kept_ = false;
   if (!factorise()) {
     x.setZero();
     result.status = QpStatus::InvalidInput;
     result.message = "H is not positive definite: the active-set backend needs a strictly convex QP";
-    p_ = nullptr;
-    x_ = nullptr;
-    warm_count_ = 0;
     return result.status;
   }
-  for (int i = 0; i < n_eq; ++i) norm_eq_(i) = problem.A_eq.row(i).norm();
-  for (int i = 0; i < n_in; ++i) norm_in_(i) = problem.A.row(i).norm();
+  computeNorms();
+  if (warm_start) keepMatrices();
 
   // Unconstrained minimum x = -H^-1 g = -U^-1 U^-T g.
-  x = -problem.g;
+  x = -p_->g;
   solveLower(x, 0);
   solveUpper(x);
+  const QpStatus status = addEqualities(result);
+  if (status != QpStatus::Optimal) return status;
+  return iterate(result);
+}
 
-  // Equalities first: A_eq, then rows with l == u, then bounds with lb == ub.
-  for (int id = 0; id < n_eq + 2 * n_in + 2 * (has_bounds_ ? n : 0); ++id) {
-    if (id >= n_eq && ((id - n_eq) % 2 == 1 || !isEqualityLike(id))) continue;
+// Adds A_eq, then rows with l == u, then bounds with lb == ub. Returns Optimal
+// when all are added (or redundant), else the finished failure.
+QpStatus ActiveSetQp::addEqualities(QpResult& result) {
+  for (int id = 0; id < n_eq_ + 2 * n_in_ + 2 * (has_bounds_ ? n_ : 0); ++id) {
+    if (id >= n_eq_ && ((id - n_eq_) % 2 == 1 || !isEqualityLike(id))) continue;
     switch (addConstraint(id, true)) {
       case AddOutcome::Added:
       case AddOutcome::Dependent:  // Consistent with the others: redundant.
@@ -545,25 +536,24 @@ QpStatus ActiveSetQp::solve(const QpProblem& problem, QpResult& result) {
         break;
       case AddOutcome::Infeasible: {
         char what[64], message[128];
-        describeConstraint(id, n_eq, n_in, what, sizeof what);
+        describeConstraint(id, n_eq_, n_in_, what, sizeof what);
         std::snprintf(message, sizeof message, "infeasible: %s contradicts the equalities before it", what);
-        return finish(QpStatus::Infeasible, message);
+        return finish(result, QpStatus::Infeasible, message);
       }
       case AddOutcome::IterationLimit:
-        return finish(QpStatus::IterationLimit, "iteration limit reached");
+        return finish(result, QpStatus::IterationLimit, "iteration limit reached");
     }
   }
+  return QpStatus::Optimal;
+}
 
-  // Then the most violated inequality, repeatedly (the remembered ones first).
-  bool warm_phase = warm;
-  const int num_ids = n_eq + 2 * n_in + 2 * (has_bounds_ ? n : 0);
-  int num_waived = 0, rechecks = 0;
+// From a dual feasible iterate: the most violated inequality, repeatedly, until
+// none is violated; then the refinement on the working set and a re-check.
+QpStatus ActiveSetQp::iterate(QpResult& result) {
+  const int num_ids = n_eq_ + 2 * n_in_ + 2 * (has_bounds_ ? n_ : 0);
+  int num_waived = 0, rechecks = 0, refinements = 0;
   for (;;) {
-    int id = warm_phase ? mostViolated(true) : -1;
-    if (id < 0) {
-      warm_phase = false;
-      id = mostViolated(false);
-    }
+    int id = mostViolated();
     if (id < 0 && num_waived > 0) {
       // Steps taken after a waiver may have moved a waived constraint: re-check
       // them (by slack, as when they were waived; is_active_ 2 -> 0 lets
@@ -578,7 +568,12 @@ QpStatus ActiveSetQp::solve(const QpProblem& problem, QpResult& result) {
       if (any && rechecks++ < 3) continue;
       id = -1;
     }
-    if (id < 0) return finish(QpStatus::Optimal, nullptr);
+    if (id < 0 && refinements < active_set::kMaxRefinements) {
+      ++refinements;
+      refineOnWorkingSet();
+      id = mostViolated();
+    }
+    if (id < 0) return finish(result, QpStatus::Optimal, nullptr);
     switch (addConstraint(id, false)) {
       case AddOutcome::Added:
         break;
@@ -589,15 +584,31 @@ QpStatus ActiveSetQp::solve(const QpProblem& problem, QpResult& result) {
       case AddOutcome::Dependent:
       case AddOutcome::Infeasible: {
         char what[64], message[160];
-        describeConstraint(id, n_eq, n_in, what, sizeof what);
+        describeConstraint(id, n_eq_, n_in_, what, sizeof what);
         std::snprintf(message, sizeof message,
                       "infeasible: %s is violated and no step can satisfy it with the active constraints", what);
-        return finish(QpStatus::Infeasible, message);
+        return finish(result, QpStatus::Infeasible, message);
       }
       case AddOutcome::IterationLimit:
-        return finish(QpStatus::IterationLimit, "iteration limit reached");
+        return finish(result, QpStatus::IterationLimit, "iteration limit reached");
     }
   }
+}
+
+QpStatus ActiveSetQp::finish(QpResult& result, QpStatus status, const char* message) {
+  result.status = status;
+  result.iterations = iterations_;
+  result.objective = profileObjective(result.x);
+  if (message == nullptr)
+    result.message.clear();
+  else
+    setMessage(result.message, message);
+  kept_ = status == QpStatus::Optimal && warm_start;
+  kept_n_ = n_;
+  kept_eq_ = n_eq_;
+  kept_in_ = n_in_;
+  kept_bounds_ = has_bounds_;
+  return status;
 }
 
 }  // namespace hierarch

@@ -18,6 +18,10 @@
 // row with l == u or a bound with lb == ub is an equality. Bounds never build a
 // dense identity: their normals are unit vectors, J^T e_j is a row of J.
 //
+// Hotstart: see warm_start below and docs/qp.md. Every solve ends with one step
+// of iterative refinement of x on the KKT system of the working set (with the
+// factors at hand), then re-checks the constraints.
+//
 // Real-time safe: after reserve(n, n_eq, n_in), solve() does not allocate for
 // problems up to those sizes, provided `result` is reused (result.x already of
 // size n; on failures the message is written into result.message's existing
@@ -38,14 +42,34 @@ class ActiveSetQp : public QpBackend {
   QpStatus solve(const QpProblem& problem, QpResult& result) override;
   bool realTimeSafe() const override { return true; }
 
-  /// Warm start: the inequalities active at the end of the previous optimal
-  /// solve of a problem with the same (n, n_eq, n_in) are tried first, most
-  /// violated first, before the scan over all constraints. Any violated
-  /// constraint may enter in the dual method, so the result does not depend on
-  /// it; only the number of iterations does.
+  /// Hotstart (docs/qp.md, "Hotstart"). After an Optimal solve the backend
+  /// keeps the Cholesky factor of H, the working set and its factors Q1, R.
+  /// The next solve of a problem with the same sizes starts from them:
+  ///  - H, A_eq and A bitwise equal to the kept ones (only g, b_eq, l, u, lb,
+  ///    ub changed): nothing is refactorised;
+  ///  - otherwise H is refactorised and the working set re-added in one block.
+  /// The point of the working set is computed from the factors, wrong-signed
+  /// multipliers are dropped, and the dual iterations continue from there.
+  /// Any failure falls back to the cold solve, so the result is the cold
+  /// solve's optimum (to roundoff) whatever was kept.
   bool warm_start = true;
-  /// Forgets the remembered active set (the next solve starts cold).
-  void clearWarmStart() { warm_count_ = 0; }
+  /// Forgets the kept factors and working set (the next solve starts cold).
+  void clearWarmStart() { kept_ = false; }
+
+  /// How H is factorised. Profile: on H's skyline (fastest for block or banded
+  /// H); Dense: Eigen's blocked dense Cholesky (fastest for small or full H);
+  /// Automatic: the cheaper by H's profile (see factorise()).
+  enum class Factorisation { Automatic, Profile, Dense };
+  Factorisation factorisation = Factorisation::Automatic;
+
+  /// How the solves started, since construction (diagnostics, tests, benchmarks).
+  struct StartCounts {
+    long cold = 0;          ///< From scratch (nothing kept, warm_start off, or sizes changed).
+    long hot = 0;           ///< From the kept factors, H and A unchanged.
+    long refactorised = 0;  ///< From the kept working set, H or A changed.
+    long fallbacks = 0;     ///< Hot or refactorised starts that failed and were solved cold.
+  };
+  const StartCounts& startCounts() const { return counts_; }
 
   /// Constraint identifiers, as used by activeSet():
   ///   [0, n_eq)                    equality rows of A_eq,
@@ -64,15 +88,44 @@ class ActiveSetQp : public QpBackend {
   double slack(int id) const;
   double violationThreshold(int id) const;
   double waiveThreshold(int id) const;
+  double activeResidual() const;
+
+  // Steps of the dual method (active_set_qp.cpp).
   double computeD(int id);
   void solveLower(Eigen::VectorXd& b, int from) const;
   void solveUpper(Eigen::VectorXd& w) const;
+  void solveR(Eigen::VectorXd& v) const;
+  void solveRTransposed(Eigen::VectorXd& v) const;
   AddOutcome addConstraint(int id, bool equality);
   void appendToFactorisation(int id, bool equality, double w_norm);
   void dropFromFactorisation(int position);
-  int mostViolated(bool warm_only);
-  bool factorise();
+  int mostViolated();
   double profileObjective(const Eigen::VectorXd& x) const;
+  void computeNorms();
+  QpStatus solveCold(QpResult& result);
+  QpStatus addEqualities(QpResult& result);
+  QpStatus iterate(QpResult& result);
+  QpStatus finish(QpResult& result, QpStatus status, const char* message);
+
+  // Factorisation of H (active_set_factorisation.cpp).
+  bool factorise();
+  bool factoriseProfile(double min_pivot);
+  bool factoriseDense(double min_pivot);
+
+  // Hotstart (active_set_hotstart.cpp).
+  bool canHotstart() const;
+  bool solveHot(QpResult& result, QpStatus& status);
+  bool matricesMatchKept() const;
+  void keepMatrices();
+  void rebuildWorkingSet();
+  void refreshWorkingSet();
+  void pointFromWorkingSet();
+  bool equalitiesHold() const;
+
+  // Final projection onto the working set (active_set_refinement.cpp).
+  void profileProduct(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
+  void addNormal(int id, double scale, Eigen::VectorXd& v) const;
+  void refineOnWorkingSet();
 
   // Capacities set by reserve().
   int cap_n_ = -1, cap_eq_ = -1, cap_in_ = -1;
@@ -82,13 +135,19 @@ class ActiveSetQp : public QpBackend {
   Eigen::MatrixXd Q_;  // Q1: orthonormal basis of L^-1 N, the first q columns used.
   Eigen::MatrixXd R_;  // Upper triangular, q x q used.
   Eigen::VectorXd d_, z_, r_, u_, np_, w_, ax_, norm_eq_, norm_in_;
-  Eigen::VectorXd gc_, gs_;  // Givens cosines and sines of one update.
+  Eigen::VectorXd gc_, gs_;       // Givens cosines and sines of one update.
+  Eigen::VectorXd s_, y_, x_backup_;  // Hotstart and refinement.
   std::vector<int> active_;
   std::vector<char> active_is_eq_;
   std::vector<char> is_active_;  // Per constraint id: 1 active, 2 waived (see waiveThreshold()).
   std::vector<int> first_;       // Profile of H: first non-zero row of each column.
-  std::vector<int> warm_;
-  int warm_count_ = 0, warm_n_ = -1, warm_eq_ = -1, warm_in_ = -1;
+
+  // What the hotstart keeps: the matrices U_, Q_, R_ and the working set belong to.
+  Eigen::MatrixXd H_kept_, A_eq_kept_, A_kept_;  // Upper triangle of H; A_eq; A.
+  bool kept_ = false, kept_bounds_ = false;
+  int kept_n_ = -1, kept_eq_ = -1, kept_in_ = -1;
+  long hot_since_rebuild_ = 0;
+  StartCounts counts_;
 
   // The solve in progress.
   const QpProblem* p_ = nullptr;

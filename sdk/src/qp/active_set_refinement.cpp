@@ -1,0 +1,72 @@
+// The last step of every solve of the active-set backend: one step of
+// iterative refinement of (x, u) on the KKT system of the working set,
+//   [H  -N] [dx]     [r1]      r1 = H x + g - N u   (stationarity),
+//   [N^T 0] [du] = - [r2],     r2 = N^T x - b       (the active rows),
+// with the factors at hand (H = L L^T, L^-1 N = Q1 R):
+//   s = L^-1 r1,  y = Q1^T s - R^-T r2,  du = R^-1 y,  dx = L^-T (Q1 y - s).
+// The x accumulated by the steps of the method drifts off the active rows on
+// ill-conditioned H (the steps L^-T w are large and cancel); the correction
+// brings it back. It is kept only when it does not increase the largest
+// scaled residual of the active rows.
+#include "hierarch/qp/active_set_qp.hpp"
+
+namespace hierarch {
+
+// y = H x over H's profile (upper triangle, symmetric).
+void ActiveSetQp::profileProduct(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
+  const Eigen::MatrixXd& H = p_->H;
+  y.head(n_).setZero();
+  for (int j = 0; j < n_; ++j) {
+    const int f = first_[j];
+    double yj = H(j, j) * x(j);
+    if (j > f) {
+      yj += H.col(j).segment(f, j - f).dot(x.segment(f, j - f));
+      y.segment(f, j - f) += x(j) * H.col(j).segment(f, j - f);
+    }
+    y(j) += yj;
+  }
+}
+
+// v += scale * (normal of constraint id).
+void ActiveSetQp::addNormal(int id, double scale, Eigen::VectorXd& v) const {
+  if (id < n_eq_) {
+    v.head(n_) += scale * p_->A_eq.row(id).transpose();
+    return;
+  }
+  const int k = id - n_eq_;
+  if (k < 2 * n_in_) {
+    v.head(n_) += (k % 2 == 0 ? scale : -scale) * p_->A.row(k / 2).transpose();
+    return;
+  }
+  const int b = k - 2 * n_in_;
+  v(b / 2) += b % 2 == 0 ? scale : -scale;
+}
+
+void ActiveSetQp::refineOnWorkingSet() {
+  const int n = n_, q = q_;
+  Eigen::VectorXd& x = *x_;
+  const double before = activeResidual();
+  if (!(before > 0.0)) return;
+  profileProduct(x, s_);
+  s_.head(n) += p_->g;
+  for (int k = 0; k < q; ++k) addNormal(active_[k], -u_(k), s_);
+  for (int k = 0; k < q; ++k) y_(k) = slack(active_[k]);
+  solveRTransposed(y_);
+  solveLower(s_, 0);
+  auto Q1 = Q_.topLeftCorner(n, q);
+  d_.head(q).noalias() = Q1.transpose() * s_.head(n);
+  d_.head(q) -= y_.head(q);
+  z_.head(n) = -s_.head(n);
+  z_.head(n).noalias() += Q1 * d_.head(q);
+  solveUpper(z_);
+  x_backup_.head(n) = x;
+  x += z_.head(n);
+  if (!(activeResidual() <= before)) {
+    x = x_backup_.head(n);
+    return;
+  }
+  solveR(d_);
+  u_.head(q) += d_.head(q);
+}
+
+}  // namespace hierarch
