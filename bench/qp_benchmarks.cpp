@@ -17,6 +17,7 @@
 // Counters: iterations per solve (adds + drops), active constraints.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -174,7 +175,46 @@ BENCHMARK(BM_QpActiveSetWarmMatricesMoved)->Arg(20)->Arg(50)->Arg(100)->Arg(300)
 BENCHMARK(BM_QpHotstartTargetCold)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_QpHotstartTargetWarm)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_QpHotstartTargetWarmMatricesMoved)->Unit(benchmark::kMicrosecond);
+// The two factorisations on an unconstrained QP (factorisation + two
+// substitutions): range(0) = n, range(1) = the block size of a block-diagonal
+// H (n: dense), range(2) = 1 profile, 2 dense. For the Automatic choice.
+void BM_QpFactorisation(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const int block = static_cast<int>(state.range(1));
+  std::mt19937 rng(5);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  QpProblem p;
+  p.resize(n, 0, 0);
+  p.lb.resize(0);
+  p.ub.resize(0);
+  for (int b0 = 0; b0 < n; b0 += block) {
+    const int size = std::min(block, n - b0);
+    Eigen::MatrixXd B(size, size);
+    for (int j = 0; j < size; ++j)
+      for (int i = 0; i < size; ++i) B(i, j) = normal(rng);
+    p.H.block(b0, b0, size, size) = B * B.transpose() / size + 0.5 * Eigen::MatrixXd::Identity(size, size);
+  }
+  for (int j = 0; j < n; ++j) p.g(j) = normal(rng);
+  ActiveSetQp qp;
+  qp.warm_start = false;
+  qp.factorisation = state.range(2) == 1 ? ActiveSetQp::Factorisation::Profile : ActiveSetQp::Factorisation::Dense;
+  qp.reserve(n, 0, 0);
+  QpResult result;
+  result.x.resize(n);
+  for (auto _ : state) {
+    qp.solve(p, result);
+    benchmark::DoNotOptimize(result.x.data());
+  }
+  if (result.status != QpStatus::Optimal) state.SkipWithError("not optimal");
+}
+
 BENCHMARK(BM_QpUnconstrained)->Arg(10)->Arg(20)->Arg(30)->Arg(40)->Arg(60)->Arg(80)->Arg(120)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_QpFactorisation)
+    ->ArgsProduct({{10, 20, 30, 40, 60, 80, 120, 200, 300}, {1000}, {1, 2}})
+    ->ArgsProduct({{120, 300}, {10, 20, 40, 60}, {1, 2}})
+    ->ArgsProduct({{30, 60}, {10, 15, 20, 30}, {1, 2}})
+    ->ArgsProduct({{120}, {80, 100}, {1, 2}})
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_QpBackend, ipopt, "ipopt")->Arg(20)->Arg(50)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_QpBackend, nlopt, "nlopt")->Arg(20)->Arg(50)->Arg(100)->Unit(benchmark::kMicrosecond);
 

@@ -11,11 +11,16 @@ namespace hierarch {
 
 namespace {
 
-// Automatic choice (bench/qp_benchmarks.cpp, BM_QpFactorisation, docs/performance.md):
-// Eigen's blocked dense Cholesky does a multiply-add this many times faster
-// than the profile loop (dot products over columns), so it wins whenever the
-// profile saves less than this factor of the dense work.
-constexpr double kDenseSpeedup = 3.0;
+// Automatic choice, measured (bench/qp_benchmarks.cpp, BM_QpFactorisation;
+// docs/performance.md): dense wins when the profile saves less than this
+// factor of the dense work. Eigen's blocked Cholesky is faster per
+// multiply-add than the profile loop (dot products over columns), the more so
+// for small n, where the loop's per-column overhead dominates: at n = 30 dense
+// won at a work ratio of 3.1 and 4.2, the profile at 10; at n = 60 and 120 the
+// profile won at ratios 4.1, 3.0 and 1.7, dense at 1 (a full H: 1.3x faster).
+constexpr int kSmall = 40;
+constexpr double kDenseSpeedupSmall = 4.0;
+constexpr double kDenseSpeedup = 1.5;
 
 }  // namespace
 
@@ -39,7 +44,8 @@ bool ActiveSetQp::factorise() {
   }
   const double min_pivot = active_set::kPivot * max_diag;
   bool dense = factorisation == Factorisation::Dense;
-  if (factorisation == Factorisation::Automatic) dense = dense_work < kDenseSpeedup * profile_work;
+  if (factorisation == Factorisation::Automatic)
+    dense = dense_work < (n <= kSmall ? kDenseSpeedupSmall : kDenseSpeedup) * profile_work;
   return dense ? factoriseDense(min_pivot) : factoriseProfile(min_pivot);
 }
 

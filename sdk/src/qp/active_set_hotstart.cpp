@@ -75,7 +75,9 @@ void ActiveSetQp::keepMatrices() {
 }
 
 // Q1 and R from the working set's normals with the current L, in the working
-// set's order; a normal now dependent on those before it is left out.
+// set's order; a normal now dependent on those before it is left out. (One
+// substitution per normal, on H's profile: Eigen's blocked triangular solve
+// of all normals at once allocates its blocking buffers beyond 128 KB.)
 void ActiveSetQp::rebuildWorkingSet() {
   const int kept = q_;
   q_ = 0;

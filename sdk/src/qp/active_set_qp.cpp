@@ -127,6 +127,8 @@ void ActiveSetQp::reserve(int n, int n_eq, int n_in) {
   s_.setZero(n);
   y_.setZero(n);
   x_backup_.setZero(n);
+  slack_.setZero(n);
+  eq_work_.setZero(n_eq);
   H_kept_.setZero(n, n);
   A_eq_kept_.setZero(n_eq, n);
   A_kept_.setZero(n_in, n);
@@ -216,28 +218,38 @@ void ActiveSetQp::solveUpper(Eigen::VectorXd& w) const {
 // v = L^-1 n_p, d1 = Q1^T v into d_.head(q), w = v - Q1 d1 into w_; returns
 // |v| (= |d|). Gram-Schmidt twice: w orthogonal to Q1 to roundoff.
 double ActiveSetQp::computeD(int id) {
-  const int n = n_, q = q_;
-  auto& v = np_;
-  int from = 0;
-  if (id < n_eq_ + 2 * n_in_) {
-    if (id < n_eq_) {
-      v.head(n) = p_->A_eq.row(id).transpose();
-    } else {
-      const int k = id - n_eq_;
-      v.head(n) = p_->A.row(k / 2).transpose();
-      if (k % 2 == 1) v.head(n) = -v.head(n);
-    }
-  } else {
-    const int k = id - n_eq_ - 2 * n_in_;
-    const int j = k / 2;
-    v.head(n).setZero();
-    v(j) = (k % 2 == 1) ? -1.0 : 1.0;
-    from = j;
+  solveLower(np_, loadNormal(id, np_));
+  return projectOut();
+}
+
+// v.head(n) = the normal of constraint id; returns the index of its first
+// possibly non-zero entry (j for a bound on x_j, else 0).
+int ActiveSetQp::loadNormal(int id, Eigen::VectorXd& v) const {
+  const int n = n_;
+  if (id < n_eq_) {
+    v.head(n) = p_->A_eq.row(id).transpose();
+    return 0;
   }
-  solveLower(v, from);
-  const double v_norm = v.head(n).norm();
+  const int k = id - n_eq_;
+  if (k < 2 * n_in_) {
+    v.head(n) = p_->A.row(k / 2).transpose();
+    if (k % 2 == 1) v.head(n) = -v.head(n);
+    return 0;
+  }
+  const int j = (k - 2 * n_in_) / 2;
+  v.head(n).setZero();
+  v(j) = ((k - 2 * n_in_) % 2 == 1) ? -1.0 : 1.0;
+  return j;
+}
+
+// With v = L^-1 n_p in np_: d1 = Q1^T v into d_.head(q), w = v - Q1 d1 into
+// w_ (Gram-Schmidt twice: orthogonal to Q1 to roundoff); returns |v|.
+double ActiveSetQp::projectOut() {
+  const int n = n_, q = q_;
+  const auto v = np_.head(n);
+  const double v_norm = v.norm();
   auto w = w_.head(n);
-  w = v.head(n);
+  w = v;
   auto d1 = d_.head(q);
   if (q > 0) {
     auto Q1 = Q_.topLeftCorner(n, q);
@@ -422,12 +434,30 @@ double ActiveSetQp::profileObjective(const Eigen::VectorXd& x) const {
   return value;
 }
 
+// The slacks n^T x - b of the working set into out (position k: active_[k]),
+// with one product A x (in ax_) rather than a strided row product per row.
+void ActiveSetQp::activeSlacks(Eigen::VectorXd& out) {
+  const Eigen::VectorXd& x = *x_;
+  bool rows = false;
+  for (int k = 0; k < q_ && !rows; ++k) rows = active_[k] >= n_eq_ && active_[k] < n_eq_ + 2 * n_in_;
+  if (rows) ax_.head(n_in_).noalias() = p_->A * x;
+  for (int k = 0; k < q_; ++k) {
+    const int id = active_[k];
+    const int row = id - n_eq_;
+    if (id < n_eq_ || row >= 2 * n_in_)
+      out(k) = slack(id);
+    else
+      out(k) = row % 2 == 0 ? ax_(row / 2) - p_->l(row / 2) : p_->u(row / 2) - ax_(row / 2);
+  }
+}
+
 // The largest scaled residual |n^T x - b| / max(1, |n| + |b|) of the working set.
-double ActiveSetQp::activeResidual() const {
+double ActiveSetQp::activeResidual() {
+  activeSlacks(slack_);
   double worst = 0.0;
   for (int k = 0; k < q_; ++k) {
     const int id = active_[k];
-    worst = std::max(worst, std::abs(slack(id)) / std::max(1.0, normalNorm(id) + std::abs(rhs(id))));
+    worst = std::max(worst, std::abs(slack_(k)) / std::max(1.0, normalNorm(id) + std::abs(rhs(id))));
   }
   return worst;
 }

@@ -7,10 +7,17 @@
 // The x accumulated by the steps of the method drifts off the active rows on
 // ill-conditioned H (the steps L^-T w are large and cancel); the correction
 // brings it back. It is kept only when it does not increase the largest
-// scaled residual of the active rows.
+// scaled residual of the active rows, and skipped when that is below 1e-14.
 #include "hierarch/qp/active_set_qp.hpp"
 
 namespace hierarch {
+
+namespace {
+
+// Active rows already holding to this (scaled) are left as they are.
+constexpr double kNothingToCorrect = 1e-14;
+
+}  // namespace
 
 // y = H x over H's profile (upper triangle, symmetric).
 void ActiveSetQp::profileProduct(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
@@ -27,30 +34,36 @@ void ActiveSetQp::profileProduct(const Eigen::VectorXd& x, Eigen::VectorXd& y) c
   }
 }
 
-// v += scale * (normal of constraint id).
-void ActiveSetQp::addNormal(int id, double scale, Eigen::VectorXd& v) const {
-  if (id < n_eq_) {
-    v.head(n_) += scale * p_->A_eq.row(id).transpose();
-    return;
+// v -= N u (u by active position), through one product with A^T and A_eq^T
+// (ax_ and eq_work_ hold the multipliers scattered by row).
+void ActiveSetQp::subtractActiveNormals(const Eigen::VectorXd& u, Eigen::VectorXd& v) {
+  ax_.head(n_in_).setZero();
+  eq_work_.head(n_eq_).setZero();
+  for (int k = 0; k < q_; ++k) {
+    const int id = active_[k];
+    const int row = id - n_eq_;
+    if (id < n_eq_) {
+      eq_work_(id) += u(k);
+    } else if (row < 2 * n_in_) {
+      ax_(row / 2) += row % 2 == 0 ? u(k) : -u(k);
+    } else {
+      const int b = row - 2 * n_in_;
+      v(b / 2) -= b % 2 == 0 ? u(k) : -u(k);
+    }
   }
-  const int k = id - n_eq_;
-  if (k < 2 * n_in_) {
-    v.head(n_) += (k % 2 == 0 ? scale : -scale) * p_->A.row(k / 2).transpose();
-    return;
-  }
-  const int b = k - 2 * n_in_;
-  v(b / 2) += b % 2 == 0 ? scale : -scale;
+  if (n_in_ > 0) v.head(n_).noalias() -= p_->A.transpose() * ax_.head(n_in_);
+  if (n_eq_ > 0) v.head(n_).noalias() -= p_->A_eq.transpose() * eq_work_.head(n_eq_);
 }
 
 void ActiveSetQp::refineOnWorkingSet() {
   const int n = n_, q = q_;
   Eigen::VectorXd& x = *x_;
-  const double before = activeResidual();
-  if (!(before > 0.0)) return;
+  const double before = activeResidual();  // (slack_ holds the slacks)
+  if (!(before > kNothingToCorrect)) return;
+  y_.head(q) = slack_.head(q);
   profileProduct(x, s_);
   s_.head(n) += p_->g;
-  for (int k = 0; k < q; ++k) addNormal(active_[k], -u_(k), s_);
-  for (int k = 0; k < q; ++k) y_(k) = slack(active_[k]);
+  subtractActiveNormals(u_, s_);
   solveRTransposed(y_);
   solveLower(s_, 0);
   auto Q1 = Q_.topLeftCorner(n, q);

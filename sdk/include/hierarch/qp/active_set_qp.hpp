@@ -88,10 +88,13 @@ class ActiveSetQp : public QpBackend {
   double slack(int id) const;
   double violationThreshold(int id) const;
   double waiveThreshold(int id) const;
-  double activeResidual() const;
+  double activeResidual();
+  void activeSlacks(Eigen::VectorXd& out);
 
   // Steps of the dual method (active_set_qp.cpp).
   double computeD(int id);
+  double projectOut();
+  int loadNormal(int id, Eigen::VectorXd& v) const;
   void solveLower(Eigen::VectorXd& b, int from) const;
   void solveUpper(Eigen::VectorXd& w) const;
   void solveR(Eigen::VectorXd& v) const;
@@ -124,7 +127,7 @@ class ActiveSetQp : public QpBackend {
 
   // Final projection onto the working set (active_set_refinement.cpp).
   void profileProduct(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
-  void addNormal(int id, double scale, Eigen::VectorXd& v) const;
+  void subtractActiveNormals(const Eigen::VectorXd& u, Eigen::VectorXd& v);
   void refineOnWorkingSet();
 
   // Capacities set by reserve().
@@ -136,7 +139,7 @@ class ActiveSetQp : public QpBackend {
   Eigen::MatrixXd R_;  // Upper triangular, q x q used.
   Eigen::VectorXd d_, z_, r_, u_, np_, w_, ax_, norm_eq_, norm_in_;
   Eigen::VectorXd gc_, gs_;       // Givens cosines and sines of one update.
-  Eigen::VectorXd s_, y_, x_backup_;  // Hotstart and refinement.
+  Eigen::VectorXd s_, y_, x_backup_, slack_, eq_work_;  // Hotstart and refinement.
   std::vector<int> active_;
   std::vector<char> active_is_eq_;
   std::vector<char> is_active_;  // Per constraint id: 1 active, 2 waived (see waiveThreshold()).
