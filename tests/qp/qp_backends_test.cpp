@@ -549,8 +549,8 @@ TEST(QpBackends, IterationLimitIsReportedByEveryBackend) {
 // ------------------------------------------------------------- warm start
 
 // Re-solving a slightly perturbed problem (as a controller does every tick)
-// takes fewer iterations when the previous active set is tried first, and
-// gives the same solution.
+// takes fewer iterations when hotstarted from the previous working set, and
+// gives the same solution (tests/qp/active_set_hotstart_test.cpp for more).
 TEST(ActiveSetQp, WarmStartReducesIterations) {
   std::mt19937 rng(21);
   std::normal_distribution<double> noise(0.0, 1e-3);

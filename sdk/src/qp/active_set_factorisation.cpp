@@ -12,14 +12,15 @@ namespace hierarch {
 namespace {
 
 // Automatic choice, measured (bench/qp_benchmarks.cpp, BM_QpFactorisation;
-// docs/performance.md): dense wins when the profile saves less than this
-// factor of the dense work. Eigen's blocked Cholesky is faster per
+// docs/performance.md, 2026-12-22): dense wins when the profile saves less
+// than this factor of the dense work. Eigen's blocked Cholesky is faster per
 // multiply-add than the profile loop (dot products over columns), the more so
-// for small n, where the loop's per-column overhead dominates: at n = 30 dense
-// won at a work ratio of 3.1 and 4.2, the profile at 10; at n = 60 and 120 the
-// profile won at ratios 4.1, 3.0 and 1.7, dense at 1 (a full H: 1.3x faster).
+// for small n, where the loop's per-column overhead counts: at n = 30 dense
+// won at work ratios 3.1 and 4.2 (3.5 against 4.0 and 3.8 us), the profile at
+// 10; at n = 60 and 120 the profile won at every ratio down to 1.7 (72 against
+// 76 us), dense at 1 (a full H: 1.3x faster).
 constexpr int kSmall = 40;
-constexpr double kDenseSpeedupSmall = 4.0;
+constexpr double kDenseSpeedupSmall = 5.0;
 constexpr double kDenseSpeedup = 1.5;
 
 }  // namespace
