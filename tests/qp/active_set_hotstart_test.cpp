@@ -145,6 +145,22 @@ TEST(ActiveSetQpHotstart, EqualsColdWhenHAndAChange) {
   }
 }
 
+// A long run of moving matrices (a controller whose H changes every period:
+// the copies for the comparison are then made only every few solves), then
+// matrices that stay: the hot start comes back within a few solves.
+TEST(ActiveSetQpHotstart, HotAgainAfterALongRunOfMovingMatrices) {
+  std::mt19937 rng(40);
+  QpProblem p = test::randomKnownQp(rng, kSpecs[1]).problem;
+  Pair pair;
+  for (int k = 0; k < 40; ++k) {
+    pair.solveBoth(p, "moving, then still", k);
+    perturb(p, rng, 1e-2, k < 20 ? 1e-3 : 0.0);
+  }
+  EXPECT_GE(pair.hot.startCounts().hot, 10);
+  EXPECT_LE(pair.hot.startCounts().refactorised, 30);
+  EXPECT_EQ(pair.hot.startCounts().fallbacks, 0);
+}
+
 // A completely different problem of the same sizes: the kept working set is
 // wrong (and may be dependent in the new A), the answer is not.
 TEST(ActiveSetQpHotstart, EqualsColdOnUnrelatedProblemsOfTheSameSizes) {

@@ -28,4 +28,10 @@ constexpr int kMaxRefinements = 2;
 // (bounds the slow drift of factors updated for many calls in a row).
 constexpr long kRebuildPeriod = 1000;
 
+// After this many hotstarts in a row found H or A changed (a controller whose
+// matrices move every period), the matrices are copied for the comparison only
+// every this many solves: the copy is not free on small problems, and a
+// return to unchanged matrices is still seen within this many solves.
+constexpr long kCopyStreak = 8;
+
 }  // namespace hierarch::active_set

@@ -29,18 +29,21 @@ bool ActiveSetQp::canHotstart() const {
 // True when the solve ended Optimal from the kept state; false: solve cold.
 bool ActiveSetQp::solveHot(QpResult& result, QpStatus& status) {
   iterations_ = 0;
-  if (matricesMatchKept()) {
+  if (kept_copy_ && matricesMatchKept()) {
     ++counts_.hot;
+    changed_streak_ = 0;
     if (++hot_since_rebuild_ >= active_set::kRebuildPeriod) {
       hot_since_rebuild_ = 0;
       rebuildWorkingSet();
     }
   } else {
     ++counts_.refactorised;
+    ++changed_streak_;
     hot_since_rebuild_ = 0;
+    kept_copy_ = false;
     if (!factorise()) return false;
     computeNorms();
-    keepMatrices();
+    if (changed_streak_ < active_set::kCopyStreak || changed_streak_ % active_set::kCopyStreak == 0) keepMatrices();
     rebuildWorkingSet();
   }
   refreshWorkingSet();
@@ -68,6 +71,7 @@ bool ActiveSetQp::matricesMatchKept() const {
 
 // Copies what matricesMatchKept() compares (H's upper triangle, A_eq, A).
 void ActiveSetQp::keepMatrices() {
+  kept_copy_ = true;
   const QpProblem& p = *p_;
   for (int j = 0; j < n_; ++j) H_kept_.col(j).head(j + 1) = p.H.col(j).head(j + 1);
   if (n_eq_ > 0) A_eq_kept_.topLeftCorner(n_eq_, n_) = p.A_eq;

@@ -435,12 +435,13 @@ double ActiveSetQp::profileObjective(const Eigen::VectorXd& x) const {
 }
 
 // The slacks n^T x - b of the working set into out (position k: active_[k]),
-// with one product A x (in ax_) rather than a strided row product per row.
-void ActiveSetQp::activeSlacks(Eigen::VectorXd& out) {
+// with one product A x (in ax_; ax_current: ax_ already holds it, as after
+// mostViolated()) rather than a strided row product per row.
+void ActiveSetQp::activeSlacks(Eigen::VectorXd& out, bool ax_current) {
   const Eigen::VectorXd& x = *x_;
   bool rows = false;
   for (int k = 0; k < q_ && !rows; ++k) rows = active_[k] >= n_eq_ && active_[k] < n_eq_ + 2 * n_in_;
-  if (rows) ax_.head(n_in_).noalias() = p_->A * x;
+  if (rows && !ax_current) ax_.head(n_in_).noalias() = p_->A * x;
   for (int k = 0; k < q_; ++k) {
     const int id = active_[k];
     const int row = id - n_eq_;
@@ -452,8 +453,8 @@ void ActiveSetQp::activeSlacks(Eigen::VectorXd& out) {
 }
 
 // The largest scaled residual |n^T x - b| / max(1, |n| + |b|) of the working set.
-double ActiveSetQp::activeResidual() {
-  activeSlacks(slack_);
+double ActiveSetQp::activeResidual(bool ax_current) {
+  activeSlacks(slack_, ax_current);
   double worst = 0.0;
   for (int k = 0; k < q_; ++k) {
     const int id = active_[k];
@@ -536,6 +537,7 @@ QpStatus ActiveSetQp::solveCold(QpResult& result) {
   iterations_ = 0;
   hot_since_rebuild_ = 0;
   kept_ = false;
+  kept_copy_ = false;
   if (!factorise()) {
     x.setZero();
     result.status = QpStatus::InvalidInput;
@@ -543,6 +545,7 @@ QpStatus ActiveSetQp::solveCold(QpResult& result) {
     return result.status;
   }
   computeNorms();
+  changed_streak_ = 0;
   if (warm_start) keepMatrices();
 
   // Unconstrained minimum x = -H^-1 g = -U^-1 U^-T g.
@@ -599,9 +602,8 @@ QpStatus ActiveSetQp::iterate(QpResult& result) {
       id = -1;
     }
     if (id < 0 && refinements < active_set::kMaxRefinements) {
-      ++refinements;
-      refineOnWorkingSet();
-      id = mostViolated();
+      ++refinements;  // (x unchanged since mostViolated() computed A x into ax_)
+      if (refineOnWorkingSet(true)) id = mostViolated();
     }
     if (id < 0) return finish(result, QpStatus::Optimal, nullptr);
     switch (addConstraint(id, false)) {

@@ -55,11 +55,12 @@ void ActiveSetQp::subtractActiveNormals(const Eigen::VectorXd& u, Eigen::VectorX
   if (n_eq_ > 0) v.head(n_).noalias() -= p_->A_eq.transpose() * eq_work_.head(n_eq_);
 }
 
-void ActiveSetQp::refineOnWorkingSet() {
+// True when x moved (the constraints are then to be checked again).
+bool ActiveSetQp::refineOnWorkingSet(bool ax_current) {
   const int n = n_, q = q_;
   Eigen::VectorXd& x = *x_;
-  const double before = activeResidual();  // (slack_ holds the slacks)
-  if (!(before > kNothingToCorrect)) return;
+  const double before = activeResidual(ax_current);  // (slack_ holds the slacks)
+  if (!(before > kNothingToCorrect)) return false;
   y_.head(q) = slack_.head(q);
   profileProduct(x, s_);
   s_.head(n) += p_->g;
@@ -74,12 +75,13 @@ void ActiveSetQp::refineOnWorkingSet() {
   solveUpper(z_);
   x_backup_.head(n) = x;
   x += z_.head(n);
-  if (!(activeResidual() <= before)) {
+  if (!(activeResidual(false) <= before)) {
     x = x_backup_.head(n);
-    return;
+    return false;
   }
   solveR(d_);
   u_.head(q) += d_.head(q);
+  return true;
 }
 
 }  // namespace hierarch

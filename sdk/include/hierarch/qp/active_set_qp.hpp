@@ -88,8 +88,8 @@ class ActiveSetQp : public QpBackend {
   double slack(int id) const;
   double violationThreshold(int id) const;
   double waiveThreshold(int id) const;
-  double activeResidual();
-  void activeSlacks(Eigen::VectorXd& out);
+  double activeResidual(bool ax_current);
+  void activeSlacks(Eigen::VectorXd& out, bool ax_current);
 
   // Steps of the dual method (active_set_qp.cpp).
   double computeD(int id);
@@ -128,7 +128,7 @@ class ActiveSetQp : public QpBackend {
   // Final projection onto the working set (active_set_refinement.cpp).
   void profileProduct(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
   void subtractActiveNormals(const Eigen::VectorXd& u, Eigen::VectorXd& v);
-  void refineOnWorkingSet();
+  bool refineOnWorkingSet(bool ax_current);
 
   // Capacities set by reserve().
   int cap_n_ = -1, cap_eq_ = -1, cap_in_ = -1;
@@ -148,6 +148,8 @@ class ActiveSetQp : public QpBackend {
   // What the hotstart keeps: the matrices U_, Q_, R_ and the working set belong to.
   Eigen::MatrixXd H_kept_, A_eq_kept_, A_kept_;  // Upper triangle of H; A_eq; A.
   bool kept_ = false, kept_bounds_ = false;
+  bool kept_copy_ = false;  // H_kept_ etc. are the matrices U_ was factorised from.
+  long changed_streak_ = 0;  // Hotstarts in a row that found H or A changed.
   int kept_n_ = -1, kept_eq_ = -1, kept_in_ = -1;
   long hot_since_rebuild_ = 0;
   StartCounts counts_;
