@@ -16,6 +16,10 @@
 // plus two substitutions with L, instead of the O(n^2) of J's rotations: the
 // working matrix grows with the active constraints, not with n, and a block
 // diagonal H (GHC: one block per task) keeps its substitutions per block.
+//
+// This file: the steps of the method and the cold solve. The factorisation
+// of H, the hotstart and the final refinement are in active_set_factorisation.cpp,
+// active_set_hotstart.cpp and active_set_refinement.cpp.
 #include "hierarch/qp/active_set_qp.hpp"
 
 #include <algorithm>
