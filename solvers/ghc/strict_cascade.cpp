@@ -13,34 +13,38 @@ bool touches(double v, double bound, double row_norm, double tolerance) {
   return std::isfinite(bound) && std::abs(v - bound) <= tolerance * std::max(1.0, row_norm + std::abs(bound));
 }
 
-// Whether an inequality row or bound of `problem` is violated or active at x
-// (within tolerance x the row's scale, as qpConstraintViolation scales them).
-bool reachesABound(const QpProblem& problem, const Eigen::VectorXd& x, double tolerance) {
-  for (int r = 0; r < problem.numInequalities(); ++r) {
-    const double v = problem.A.row(r).dot(x), n = problem.A.row(r).norm();
-    if (v <= problem.l[r] || v >= problem.u[r] || touches(v, problem.l[r], n, tolerance) ||
-        touches(v, problem.u[r], n, tolerance))
-      return true;
-  }
-  if (problem.lb.size() == x.size())
-    for (int i = 0; i < x.size(); ++i)
-      if (x[i] <= problem.lb[i] || x[i] >= problem.ub[i] || touches(x[i], problem.lb[i], 1.0, tolerance) ||
-          touches(x[i], problem.ub[i], 1.0, tolerance))
-        return true;
-  return false;
-}
-
 }  // namespace
 
+// The rows' values A x are accumulated stage by stage (the columns after the
+// blocks first, then each stage's blocks): one product A x in all, each
+// truncation checked on the way; the row norms once.
 bool StrictCascade::needed(const QpProblem& single, const StrictStages& stages, const Eigen::VectorXd& x,
                            double tolerance) {
   if (stages.count() < 2) return false;
-  if (reachesABound(single, x, tolerance)) return true;
-  for (int s = 0; s + 1 < stages.count(); ++s) {
-    truncated_ = x;
+  const int n_in = single.numInequalities(), rest = single.numVariables() - blocks_ * nv_;
+  auto values = row_values_.head(n_in);
+  auto norms = row_norms_.head(n_in);
+  norms = single.A.rowwise().norm();
+  values.noalias() = single.A.rightCols(rest) * x.tail(rest);
+  const bool bounded = single.lb.size() == x.size() && (single.lb.array().isFinite().any() || single.ub.array().isFinite().any());
+  for (int s = 0; s < stages.count(); ++s) {
     for (int b = 0; b < blocks_; ++b)
-      if (stages.stage(b) > s) truncated_.segment(b * nv_, nv_).setZero();
-    if (reachesABound(single, truncated_, tolerance)) return true;
+      if (stages.stage(b) == s) values.noalias() += single.A.middleCols(b * nv_, nv_) * x.segment(b * nv_, nv_);
+    const bool last = s + 1 == stages.count();
+    for (int r = 0; r < n_in; ++r) {
+      const double v = values[r];
+      if ((!last && (v < single.l[r] || v > single.u[r])) || touches(v, single.l[r], norms[r], tolerance) ||
+          touches(v, single.u[r], norms[r], tolerance))
+        return true;
+    }
+    if (!bounded) continue;
+    for (int i = 0; i < x.size(); ++i) {
+      const int b = i < blocks_ * nv_ ? i / nv_ : -1;
+      const double xi = b < 0 || stages.stage(b) <= s ? x[i] : 0.0;
+      if ((!last && (xi < single.lb[i] || xi > single.ub[i])) || touches(xi, single.lb[i], 1.0, tolerance) ||
+          touches(xi, single.ub[i], 1.0, tolerance))
+        return true;
+    }
   }
   return false;
 }

@@ -52,7 +52,8 @@ class StrictCascade {
     n_eq_ = shape.numEqualities();
     problem_.resize(shape.numVariables(), n_eq_ + task_rows, shape.numInequalities());
     result_.x = Eigen::VectorXd::Zero(shape.numVariables());
-    truncated_ = result_.x;
+    row_values_ = Eigen::VectorXd::Zero(std::max(shape.numInequalities(), 1));
+    row_norms_ = row_values_;
     result_.message.reserve(256);
     qp_ = std::move(qp);
     qp_->reserve(shape.numVariables(), n_eq_ + task_rows, shape.numInequalities());
@@ -92,7 +93,7 @@ class StrictCascade {
   int nv_ = 0, blocks_ = 0, n_eq_ = 0, iterations_ = 0, failed_stage_ = -1;
   QpProblem problem_;
   QpResult result_;
-  Eigen::VectorXd truncated_;
+  Eigen::VectorXd row_values_, row_norms_;  // needed(): A x accumulated by stage, |row|
   std::unique_ptr<QpBackend> qp_;
 };
 
