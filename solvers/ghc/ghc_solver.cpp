@@ -37,12 +37,23 @@
 // carry no objective and no constraint column (zero by the regularisation).
 // The grouping follows the controller's levels at configure().
 //
+// Beyond the paper (docs/solvers.md, ghc), both on by default, both with the
+// paper's behaviour as an option:
+//  * the strict cascade (strict_cascade.hpp, strict_stages.hpp): when an
+//    inequality could be traded between strict priorities, the QP is solved
+//    again stage by stage, each stage's task objectives fixed for the next;
+//  * the filtered regularisation (filtered_regularization.hpp): w_r on the
+//    directions a task does not see, w_r s^2 / (sigma^2 + s^2) on those it sees.
+//
 // YAML (block solver.ghc; the hierarchy is the top-level `levels`)
 //   alpha:          optional full nt x nt matrix, task order = config task order
 //                   (used at the first configure only; later set-ups, after
 //                   addTask/removeTask/setTaskLevel, use the levels)
 //   regularization: w_r > 0, default 1e-6
 //   epsilon:        Gram-Schmidt tolerance, default 1e-9
+//   under_active_bounds:    strict (default) | paper
+//   regularization_profile: filtered (default) | uniform
+//   filter_singular_value:  s of the filtered profile, default 0.01
 #include <cmath>
 #include <cstdio>
 #include <limits>
