@@ -84,7 +84,7 @@ class GhcSolver final : public HierarchySolver {
         nx_(setup.layout.size()),
         strict_under_bounds_(readUnderActiveBounds(setup.config)),
         filtered_(readRegularizationProfile(setup.config)),
-        filter_singular_value_(setup.config.get<double>("filter_singular_value", 0.01)),
+        filter_singular_value_(readFilterSingularValue(setup.config)),
         make_qp_(setup.make_qp) {
     qp_ = make_qp_();
   }
@@ -200,7 +200,7 @@ class GhcSolver final : public HierarchySolver {
       const Task& t = *tasks[k];
       if (motion_[k] >= 0) {
         const int o = motion_[rep_[k]] * nv_;
-        const double e = group_size_[rep_[k]] > 1 ? 1.0 - priorities_.value(k, k) : 1.0;
+        const double e = objectiveWeight(k);
         const int block = e > 0.0 ? motion_[rep_[k]] : -1;
         std::fill_n(row_block_.begin() + projectors_.offset(k), t.dimension(), block);
         if (block < 0) continue;
@@ -289,10 +289,18 @@ class GhcSolver final : public HierarchySolver {
       config.failAt("regularization_profile",
                     "must be 'filtered' (w_r on the directions a task does not see) or 'uniform' (the paper's "
                     "w_r |z|^2), not '" + mode + "'");
-    if (!(config.get<double>("filter_singular_value", 0.01) > 0.0))
-      config.failAt("filter_singular_value", "must be positive");
     return mode == "filtered";
   }
+
+  static double readFilterSingularValue(const ConfigNode& config) {
+    const double s = config.get<double>("filter_singular_value", 0.01);
+    if (!(s > 0.0)) config.failAt("filter_singular_value", "must be positive");
+    return s;
+  }
+
+  // e_k of motion task k's objective: 1 - alpha_kk in a shared level (its
+  // fading in or out), 1 for a task alone in its level.
+  double objectiveWeight(int k) const { return group_size_[rep_[k]] > 1 ? 1.0 - priorities_.value(k, k) : 1.0; }
 
   // The filtered profile (filtered_regularization.hpp): each level's
   // variable keeps w_r only on the directions its tasks do not see.
@@ -302,7 +310,7 @@ class GhcSolver final : public HierarchySolver {
       filter_.clear();
       for (int k = 0; k < nt_; ++k) {
         if (rep_[k] != b || motion_[k] < 0) continue;
-        const double e = group_size_[b] > 1 ? 1.0 - priorities_.value(k, k) : 1.0;
+        const double e = objectiveWeight(k);
         if (e > 0.0) filter_.add(tasks[k]->matrix().leftCols(nv_), e);
       }
       const int o = motion_[b] * nv_;

@@ -13,6 +13,13 @@ bool touches(double v, double bound, double row_norm, double tolerance) {
   return std::isfinite(bound) && std::abs(v - bound) <= tolerance * std::max(1.0, row_norm + std::abs(bound));
 }
 
+// Whether v reaches a bound of [lo, hi]: on one (touches), or beyond one when
+// `beyond_counts` (a truncated point may leave the feasible set).
+bool reaches(double v, double lo, double hi, double row_norm, double tolerance, bool beyond_counts) {
+  return (beyond_counts && (v < lo || v > hi)) || touches(v, lo, row_norm, tolerance) ||
+         touches(v, hi, row_norm, tolerance);
+}
+
 }  // namespace
 
 // The rows' values A x are accumulated stage by stage (the columns after the
@@ -31,19 +38,13 @@ bool StrictCascade::needed(const QpProblem& single, const StrictStages& stages, 
     for (int b = 0; b < blocks_; ++b)
       if (stages.stage(b) == s) values.noalias() += single.A.middleCols(b * nv_, nv_) * x.segment(b * nv_, nv_);
     const bool last = s + 1 == stages.count();
-    for (int r = 0; r < n_in; ++r) {
-      const double v = values[r];
-      if ((!last && (v < single.l[r] || v > single.u[r])) || touches(v, single.l[r], norms[r], tolerance) ||
-          touches(v, single.u[r], norms[r], tolerance))
-        return true;
-    }
+    for (int r = 0; r < n_in; ++r)
+      if (reaches(values[r], single.l[r], single.u[r], norms[r], tolerance, !last)) return true;
     if (!bounded) continue;
     for (int i = 0; i < x.size(); ++i) {
       const int b = i < blocks_ * nv_ ? i / nv_ : -1;
       const double xi = b < 0 || stages.stage(b) <= s ? x[i] : 0.0;
-      if ((!last && (xi < single.lb[i] || xi > single.ub[i])) || touches(xi, single.lb[i], 1.0, tolerance) ||
-          touches(xi, single.ub[i], 1.0, tolerance))
-        return true;
+      if (reaches(xi, single.lb[i], single.ub[i], 1.0, tolerance, !last)) return true;
     }
   }
   return false;

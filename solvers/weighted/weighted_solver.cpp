@@ -5,8 +5,7 @@
 //
 // YAML (block solver.weighted): regularization: w_r (default 1e-6, > 0) on
 // qdd and tau; wrench_regularization: w_w (default w_r, > 0) on the contact
-// wrenches (a floating base standing on its feet needs w_w << w_r, as ghc:
-// docs/solvers.md).
+// wrenches (docs/solvers.md, weighted: what H2(a)'s controller needed).
 // The top-level `levels` are not used (a warning says so).
 #include "hierarch/problem/hierarchy_solver.hpp"
 #include "hierarch/qp/least_squares_term.hpp"
