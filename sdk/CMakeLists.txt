@@ -39,6 +39,7 @@ add_library(hierarch SHARED
   src/problem/stack_config.cpp
   src/problem/priority_schedule.cpp
   src/problem/controller_hierarchy.cpp
+  src/problem/solution_blend.cpp
   # run-time sequencing: controller events, timelines, the task-sequencing state machine
   src/sequencing/controller_event.cpp
   src/sequencing/event_timeline.cpp

@@ -154,6 +154,10 @@ Scenario parseScenario(const ConfigNode& root, const std::vector<YamlOverride>& 
     root.failAt("duration", "at most " + fmt(kMaxScenarioDuration) + " s, got " + fmt(s.duration));
   s.gravity = root.get<bool>("gravity", true);
   s.end_stops = root.get<bool>("end_stops", true);
+  s.physics_substeps = root.get<int>("physics_substeps", 1);
+  if (s.physics_substeps < 1 || s.physics_substeps > kMaxPhysicsSubsteps)
+    root.failAt("physics_substeps", "an integer in [1, " + std::to_string(kMaxPhysicsSubsteps) + "], got " +
+                                        std::to_string(s.physics_substeps));
   s.controller = controllerConfig(root, s.gravity, controller_overrides);
   for (const ConfigNode& o : root.sequence("scene", "scene object")) s.scene.push_back(parseObject(o));
   const TaskSequencer::Options options = scenarioSequencerOptions();

@@ -38,6 +38,7 @@ std::unique_ptr<SimulationWorld> buildScenarioWorld(const Scenario& scenario, co
   options.period = dt;
   options.gravity = scenario.gravity;
   options.joint_end_stops = scenario.end_stops;
+  options.substeps = scenario.physics_substeps;
   auto world = std::make_unique<SimulationWorld>(model, model.source, options);
   for (const SceneObjectSpec& spec : scenario.scene) {
     if (world->objectIndex(spec.name) >= 0)

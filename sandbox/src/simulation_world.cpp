@@ -59,6 +59,7 @@ SimulationWorld::SimulationWorld(const Model& model, const std::string& urdf_pat
       mapping_(model, robot_, urdf_path),
       tau_(VectorX::Zero(model.numActuated())) {
   if (!(options.period > 0.0)) throw std::invalid_argument("SimulationWorld: the period must be positive");
+  if (options.substeps < 1) throw std::invalid_argument("SimulationWorld: substeps must be at least 1");
   world_->setGravity(options.gravity ? toBullet(model.gravity) : btVector3(0, 0, 0));
   btMultiBody& mb = *robot_.multibody;
   mb.setLinearDamping(0.0);
@@ -231,16 +232,20 @@ void SimulationWorld::setTorques(const VectorX& tau) { tau_ = tau; }
 
 void SimulationWorld::step() {
   btMultiBody& mb = *robot_.multibody;
-  if (!ft_sensors_.empty()) linkVelocities(omega_before_, vel_before_);
-  mb.clearForcesAndTorques();
-  mapping_.addActuatedTorques(mb, tau_);
-  applyExternalForce();
-  for (Object& o : objects_)
-    if (o.table) o.table->applySpringForce();
-  // One internal step of exactly `period` (no interpolation, no substeps);
-  // the world adds gravity to every multibody and clears the forces after it.
-  world_->stepSimulation(options_.period, 0, options_.period);
-  syncKinematics();
+  const double h = substepLength();
+  for (int k = 0; k < options_.substeps; ++k) {
+    // The F/T readings balance the contact impulses of the last Bullet step.
+    if (!ft_sensors_.empty() && k + 1 == options_.substeps) linkVelocities(omega_before_, vel_before_);
+    mb.clearForcesAndTorques();
+    mapping_.addActuatedTorques(mb, tau_);
+    applyExternalForce();
+    for (Object& o : objects_)
+      if (o.table) o.table->applySpringForce();
+    // One internal step of exactly h (no interpolation); the world adds
+    // gravity to every multibody and clears the forces after it.
+    world_->stepSimulation(h, 0, h);
+    syncKinematics();
+  }
   time_ += options_.period;
   if (!ft_sensors_.empty()) updateFtReadings();
 }
@@ -290,7 +295,7 @@ double SimulationWorld::normalContactForce(int robot_link, int object) const {
   if (target == nullptr) return 0.0;
   double total = 0.0;
   forEachRobotContact(robot_link, target, [&](const btManifoldPoint& pt, bool, int) {
-    total += pt.getAppliedImpulse() / options_.period;
+    total += pt.getAppliedImpulse() / substepLength();
   });
   return total;
 }
@@ -301,7 +306,7 @@ Vector3 SimulationWorld::contactForce(int robot_link, int object, Vector3* centr
   double weight = 0.0;
   if (target != nullptr) {
     forEachRobotContact(robot_link, target, [&](const btManifoldPoint& pt, bool robot_on_a, int) {
-      total += contactForceOnRobot(pt, robot_on_a, options_.period);
+      total += contactForceOnRobot(pt, robot_on_a, substepLength());
       const btVector3& at = robot_on_a ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB();
       const double w = pt.getAppliedImpulse();
       weighted += w * Vector3(at.x(), at.y(), at.z());
@@ -318,7 +323,7 @@ void SimulationWorld::linkContacts(int object, std::vector<LinkContact>& per_lin
   if (target == nullptr) return;
   forEachRobotContact(kAllLinks, target, [&](const btManifoldPoint& pt, bool robot_on_a, int link) {
     LinkContact& c = per_link[link + 1];
-    c.force += contactForceOnRobot(pt, robot_on_a, options_.period);
+    c.force += contactForceOnRobot(pt, robot_on_a, substepLength());
     const double w = pt.getAppliedImpulse();
     const Vector3 at = fromBullet(robot_on_a ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB());
     // Running weighted mean of the points (the weight of the points so far: normal_impulse).
@@ -384,7 +389,7 @@ void SimulationWorld::updateFtReadings() {
   const btMultiBody& mb = *robot_.multibody;
   linkVelocities(omega_after_, vel_after_);
   const Vector3 gravity = fromBullet(world_->getGravity());
-  const double inv_dt = 1.0 / options_.period;
+  const double inv_dt = 1.0 / substepLength();
   for (FtSensorLink& f : ft_sensors_) {
     f.world_M_sensor = mapping_.urdfLinkPose(mb, f.link);
     const Vector3& o = f.world_M_sensor.translation;
@@ -410,7 +415,7 @@ void SimulationWorld::updateFtReadings() {
     for (FtSensorLink& f : ft_sensors_) {
       if (!f.in_subtree[link]) continue;
       if (first) {
-        fc = contactForceOnRobot(pt, robot_on_a, options_.period);
+        fc = contactForceOnRobot(pt, robot_on_a, substepLength());
         p = fromBullet(robot_on_a ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB());
         first = false;
       }
@@ -443,7 +448,7 @@ double SimulationWorld::linkCenterOfPressure(int robot_link, Vector3& cop) const
   double total = 0.0;
   Vector3 moment = Vector3::Zero();
   forEachRobotContact(robot_link, nullptr, [&](const btManifoldPoint& pt, bool robot_on_a, int) {
-    const double f = pt.getAppliedImpulse() / options_.period;
+    const double f = pt.getAppliedImpulse() / substepLength();
     const btVector3& x = robot_on_a ? pt.getPositionWorldOnA() : pt.getPositionWorldOnB();
     total += f;
     moment += f * Vector3(x.x(), x.y(), x.z());

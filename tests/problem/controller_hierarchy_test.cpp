@@ -11,7 +11,8 @@
 namespace hierarch {
 namespace {
 
-std::unique_ptr<Controller> arm(const std::string& solver) {
+std::unique_ptr<Controller> arm(const std::string& solver, const std::string& extra = "",
+                                const std::string& constraints = "") {
   const std::string yaml =
       "robot: {urdf: " + test::projectModel("kuka_lwr4") + ", base: fixed}\n"
       "initial_state: {joints: {lwr_joint_2: 0.6, lwr_joint_4: -1.2, lwr_joint_6: 0.5}}\n"
@@ -19,9 +20,9 @@ std::unique_ptr<Controller> arm(const std::string& solver) {
       "  - {name: ee, type: cartesian, frame: lwr_ee, target: [0.45, 0.15, 0.55], kp: 100, kd: 20, weight: 1}\n"
       "  - {name: elbow, type: cartesian, frame: lwr_elbow, target: [0.0, 0.1, 0.65], kp: 30, kd: 20, weight: 0.5}\n"
       "  - {name: posture, type: posture, kp: 30, kd: 20, weight: 1.0e-3}\n"
-      "constraints:\n  - {name: dynamics, type: equation-of-motion}\n"
+      "constraints:\n  - {name: dynamics, type: equation-of-motion}\n" + constraints +
       "levels: [[elbow], [ee], [posture]]\n"
-      "solver: {type: " + solver + "}\n";
+      "solver: {type: " + solver + "}\n" + extra;
   return Controller::fromConfig(ConfigNode::loadString(yaml, "arm.yaml"));
 }
 
@@ -84,8 +85,8 @@ TEST(ControllerHierarchy, WeightedRampsTheWeightsOfDeletedAndInsertedTasks) {
   EXPECT_TRUE(std::isnan(c->priority(0, 1)));  // no alphas
 }
 
-TEST(ControllerHierarchy, HqpSwitchesLevelsAtOnceAndDeletesAtTheEndOfTheDuration) {
-  auto c = arm("hqp");
+TEST(ControllerHierarchy, InstantHqpSwitchesLevelsAtOnceAndDeletesAtTheEndOfTheDuration) {
+  auto c = arm("hqp", "level_switches: instant\n");
   c->setHierarchy({{"ee"}, {"elbow"}, {"posture"}}, 0.0, 1.0);
   const Command& now = step(*c, 0.0);
   EXPECT_EQ(now.tasks[c->taskIndex("ee")].level, 0);
@@ -102,6 +103,96 @@ TEST(ControllerHierarchy, HqpSwitchesLevelsAtOnceAndDeletesAtTheEndOfTheDuration
   EXPECT_EQ(c->task("elbow").weight(), 0.0);
   step(*c, 0.7);
   EXPECT_EQ(c->task("elbow").weight(), 0.5);
+}
+
+// Blended level switches (the default for hqp and tsid): over the duration
+// the command is (1 - s) x_before + s x_after, each the strict solution of its
+// hierarchy, s the cosine progress; then the new hierarchy's alone. The
+// references are controllers that switch at once (level_switches: instant).
+void expectBlendOf(const Command& blended, const Command& before, const Command& after, double s) {
+  const VectorX qdd = (1.0 - s) * before.qdd + s * after.qdd;
+  const VectorX tau = (1.0 - s) * before.tau + s * after.tau;
+  EXPECT_LE((blended.qdd - qdd).norm(), 1e-8 * (1.0 + qdd.norm()));
+  EXPECT_LE((blended.tau - tau).norm(), 1e-8 * (1.0 + tau.norm()));
+  EXPECT_GT((before.qdd - after.qdd).norm(), 1.0);  // the two hierarchies do differ
+}
+
+TEST(ControllerHierarchy, HqpAndTsidBlendALevelSwitchBetweenTheTwoStrictSolutions) {
+  for (const char* solver : {"hqp", "tsid"}) {
+    SCOPED_TRACE(solver);
+    auto c = arm(solver), before = arm(solver, "level_switches: instant\n"), after = arm(solver, "level_switches: instant\n");
+    step(*c, 0.0);
+    after->setHierarchy({{"posture"}, {"ee"}, {"elbow"}}, 0.0, 0.0);
+    c->setHierarchy({{"posture"}, {"ee"}, {"elbow"}}, 1.0, 1.0);
+    EXPECT_EQ(c->levels(), (Levels{{"posture"}, {"ee"}, {"elbow"}}));
+    for (const double t : {1.0, 1.25, 1.5, 1.9}) {
+      SCOPED_TRACE(t);
+      const Command& cmd = step(*c, t);
+      ASSERT_EQ(cmd.status, SolveStatus::Optimal) << cmd.message;
+      expectBlendOf(cmd, step(*before, t), step(*after, t), 0.5 - 0.5 * std::cos(M_PI * (t - 1.0)));
+    }
+    const Command& end = step(*c, 2.0);
+    EXPECT_LE((end.qdd - step(*after, 2.0).qdd).norm(), 1e-8 * (1.0 + end.qdd.norm()));
+    EXPECT_LT(end.tasks[c->taskIndex("posture")].residual, 1e-8);  // the new top level, exact again
+  }
+}
+
+TEST(ControllerHierarchy, HqpBlendsADeletionAndAnInsertion) {
+  auto c = arm("hqp"), with = arm("hqp", "level_switches: instant\n"), without = arm("hqp", "level_switches: instant\n");
+  without->deleteTask("elbow", 0.0, 0.0);
+  step(*c, 0.0);
+  c->deleteTask("elbow", 0.0, 0.5);
+  expectBlendOf(step(*c, 0.2), step(*with, 0.2), step(*without, 0.2), 0.5 - 0.5 * std::cos(M_PI * 0.4));
+  EXPECT_FALSE(c->isDeleted("elbow"));
+  const Command& gone = step(*c, 0.5);
+  EXPECT_TRUE(c->isDeleted("elbow"));
+  EXPECT_LE((gone.qdd - step(*without, 0.5).qdd).norm(), 1e-8 * (1.0 + gone.qdd.norm()));
+  c->insertTask("elbow", 0.6, 0.2);
+  EXPECT_FALSE(c->isDeleted("elbow"));
+  EXPECT_EQ(c->task("elbow").weight(), 0.5);  // at its weight in the new hierarchy from the start
+  expectBlendOf(step(*c, 0.65), step(*without, 0.65), step(*with, 0.65), 0.5 - 0.5 * std::cos(M_PI * 0.25));
+  const Command& back = step(*c, 0.8);
+  EXPECT_LE((back.qdd - step(*with, 0.8).qdd).norm(), 1e-8 * (1.0 + back.qdd.norm()));
+}
+
+// K3's 1▷3: a new hierarchy and a deletion at the same instant blend from the
+// hierarchy before both, not from the first change's result.
+TEST(ControllerHierarchy, ChangesAtTheSameInstantShareOneBlend) {
+  auto c = arm("hqp"), before = arm("hqp", "level_switches: instant\n"), after = arm("hqp", "level_switches: instant\n");
+  after->setHierarchy({{"ee"}, {"elbow"}, {"posture"}}, 0.0, 0.0);
+  after->deleteTask("elbow", 0.0, 0.0);
+  step(*c, 0.0);
+  c->setHierarchy({{"ee"}, {"elbow"}, {"posture"}}, 1.0, 1.0);
+  c->deleteTask("elbow", 1.0, 1.0);
+  expectBlendOf(step(*c, 1.5), step(*before, 1.5), step(*after, 1.5), 0.5);
+}
+
+// Under active torque bounds the blend stays within them: the rows are
+// linear in (qdd, tau, w), so a convex combination of two feasible solutions
+// is feasible.
+TEST(ControllerHierarchy, BlendedSwitchKeepsActiveBounds) {
+  const std::string limits = "  - {name: torques, type: torque-limits, limit: 3}\n";
+  auto c = arm("hqp", "", limits), after = arm("hqp", "level_switches: instant\n", limits);
+  after->setHierarchy({{"ee"}, {"elbow"}, {"posture"}}, 0.0, 0.0);
+  const double t_before = step(*c, 0.0).tau.cwiseAbs().maxCoeff(), t_after = step(*after, 0.0).tau.cwiseAbs().maxCoeff();
+  EXPECT_NEAR(t_before, 3.0, 1e-9);  // a bound is active in both hierarchies
+  EXPECT_NEAR(t_after, 3.0, 1e-9);
+  c->setHierarchy({{"ee"}, {"elbow"}, {"posture"}}, 0.0, 1.0);
+  for (const double t : {0.1, 0.5, 0.9}) {
+    const Command& cmd = step(*c, t);
+    ASSERT_EQ(cmd.status, SolveStatus::Optimal) << cmd.message;
+    EXPECT_LE(cmd.tau.cwiseAbs().maxCoeff(), 3.0 + 1e-9) << t;
+  }
+}
+
+TEST(ControllerHierarchy, LevelSwitchesOptionIsChecked) {
+  try {
+    arm("hqp", "level_switches: smooth\n");
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("level_switches"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'blend' or 'instant'"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ControllerHierarchy, TargetsRampAlongTheCosineProfile) {

@@ -124,13 +124,15 @@ void expectStrictPriority(const RunResult& r, double tolerance, double last) {
   EXPECT_GT(error(r.metrics, "2▷1▷3", "end_effector"), 0.1);
 }
 
-// GHC at the paper's omega_r = 0.01: with the filtered regularisation (the
-// default; the directions a task sees are not damped away from singularity)
-// the top errors are HQP's (2.2e-6 .. 3.9e-6 m, HQP 1.1e-6 .. 3.7e-6,
-// docs/results.md K3); with the paper's uniform w_r the top end effector kept
-// 5.5e-5 m (the drift Jdot v left uncompensated by the damping, see
+// GHC at the paper's omega_r = 0.01 (issue 16's target: every top error
+// <= 3e-6 m, fixed targets and lemniscate): with the filtered regularisation
+// (the default; the directions a task sees are not damped away from
+// singularity) the fixed-target top errors are 6e-9 .. 3.7e-7 m (HQP 6.5e-9 ..
+// 1.1e-6), the lemniscate's 4.4e-7 .. 2.84e-6 (docs/results.md K3: 12 s phases,
+// Bullet at 20 kHz); with the paper's uniform w_r the top end effector keeps
+// 8.5e-5 m (the drift Jdot v left uncompensated by the damping, see
 // solvers/ghc/filtered_regularization.hpp).
-constexpr double kGhcTop = 5e-6;
+constexpr double kGhcTop = 3e-6;
 
 TEST(KukaK3, StrictPriorityGhcFixedTargets) {
   const RunResult r = run("k3_ghc_vs_hqp", "ghc");
@@ -140,7 +142,7 @@ TEST(KukaK3, StrictPriorityGhcFixedTargets) {
 
 TEST(KukaK3, UniformRegularizationBiasesTheTopTask) {
   const RunResult r = run("k3_ghc_vs_hqp", "ghc", {"controller.solver.ghc.regularization_profile=uniform"});
-  EXPECT_GT(error(r.metrics, "1▷2▷3", "end_effector"), 2e-5);
+  EXPECT_GT(error(r.metrics, "1▷2▷3", "end_effector"), 3e-5);
 }
 
 TEST(KukaK3, StrictPriorityHqpFixedTargets) {
@@ -152,14 +154,15 @@ TEST(KukaK3, StrictPriorityHqpFixedTargets) {
 // Issue 14 part 3: HQP's singularity-robust damping (on by default) removes
 // the chatter of K3's second level, which sees a direction with a singular
 // value of 1e-5..1e-4 of its largest (docs/results.md, K3). Integrated jerk,
-// measured: fixed targets 6.10e7 without the damping, 8.67e4 with it;
-// lemniscate 3.57e7 and 1.11e5. The bound leaves room for the simulator, not
-// for the chatter.
+// measured on the 40 s runs of 2026-12-22: fixed targets 6.10e7 without the
+// damping, 8.67e4 with it; lemniscate 3.57e7 and 1.11e5. On today's 60 s
+// runs (blended level switches): 9.83e4 and 2.81e5. The bound leaves room
+// for the simulator and the wrist swing, not for the chatter.
 TEST(KukaK3, HqpJerkWithSingularDamping) {
   for (const char* s : {"k3_ghc_vs_hqp", "k3_lemniscate"}) {
     const RunResult r = run(s, "hqp");
     EXPECT_EQ(r.failed_steps, 0) << s << ": " << r.first_failure;
-    EXPECT_LT(r.metrics.integrated_jerk_total, 3e5) << s;
+    EXPECT_LT(r.metrics.integrated_jerk_total, 1e6) << s;
   }
 }
 
@@ -175,7 +178,10 @@ TEST(KukaK3, StrictPriorityLemniscateGhcAndHqp) {
     SCOPED_TRACE(solver);
     const RunResult r = run("k3_lemniscate", solver);
     expectLimits(r);
-    expectStrictPriority(r, 1e-3, 1e-3);  // tracking a moving target (GHC: 2.4e-4 in 1▷3)
+    // Tracking a moving target: GHC meets issue 16's 3e-6 m in every phase
+    // (2.84e-6 at most), HQP's elbow keeps 5.8e-6 in 2▷1▷3.
+    const double top = std::string(solver) == "ghc" ? kGhcTop : 1e-5;
+    expectStrictPriority(r, top, top);
   }
 }
 

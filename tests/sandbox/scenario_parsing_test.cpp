@@ -60,6 +60,16 @@ TEST(ScenarioParsing, UnknownTopLevelKeyNamesFileAndLine) {
   EXPECT_NE(e.find("unknown_key.yaml:3: unknown key 'durration' (did you mean 'duration'?)"), std::string::npos) << e;
 }
 
+TEST(ScenarioParsing, PhysicsSubstepsAreBounded) {
+  std::string e = loadError("zero.yaml", "duration: 1\nphysics_substeps: 0\n");
+  EXPECT_NE(e.find("zero.yaml:3: key 'physics_substeps': an integer in [1, 100], got 0"), std::string::npos) << e;
+  e = loadError("many.yaml", "duration: 1\nphysics_substeps: 1000\n");
+  EXPECT_NE(e.find("got 1000"), std::string::npos) << e;
+  e = loadError("half.yaml", "duration: 1\nphysics_substeps: 2.5\n");
+  EXPECT_NE(e.find("half.yaml:3"), std::string::npos) << e;
+  EXPECT_EQ(hierarch::sandbox::loadScenario(writeScenario("ten.yaml", "duration: 1\nphysics_substeps: 10\n")).physics_substeps, 10);
+}
+
 TEST(ScenarioParsing, DurationsMustBeFiniteAndBounded) {
   // `duration: inf` or 1e6 ran (practically) forever.
   std::string e = loadError("inf.yaml", "duration: .inf\n");

@@ -186,6 +186,11 @@ void Controller::readSolver(const ConfigNode& config, const ControllerOverrides&
   }
   options.checkNoUnknownKeys();
   solver.checkNoUnknownKeys();
+  make_solver_ = [reg, solver_type, setup]() { return reg->createSolver(solver_type, setup); };
+  const std::string switches = config.get<std::string>("level_switches", "blend");
+  if (switches != "blend" && switches != "instant")
+    config.failAt("level_switches", "expected 'blend' or 'instant', got '" + switches + "'");
+  blend_level_switches_ = switches == "blend";
 }
 
 void Controller::addTask(const ConfigNode& node, int level) {
@@ -216,6 +221,7 @@ void Controller::addTask(const ConfigNode& node, int level) {
     std::vector<int> keep(static_cast<std::size_t>(numTasks() - 1));
     for (int k = 0; k < numTasks() - 1; ++k) keep[k] = k;
     alphas_.remap(keep, PrioritySchedule::strictAlphas(priorities_, deleted_, numTasks()));
+    blend_.stop();
     configureSolver();
   }
 }
@@ -239,6 +245,7 @@ void Controller::removeTask(const std::string& name) {
                                           [](const std::vector<int>& l) { return l.empty(); }),
                            priorities_.levels.end());
   alphas_.remap(keep, PrioritySchedule::strictAlphas(priorities_, deleted_, numTasks()));
+  blend_.stop();
   configureSolver();
 }
 
@@ -250,6 +257,7 @@ void Controller::setTaskLevel(const std::string& name, int level) {
   priorities_.levels.erase(std::remove_if(priorities_.levels.begin(), priorities_.levels.end(),
                                           [](const std::vector<int>& l) { return l.empty(); }),
                            priorities_.levels.end());
+  blend_.stop();
   configureSolver();
 }
 
@@ -300,7 +308,7 @@ void Controller::configureSolver() {
       const ControlContext ctx{model_, data_, initial_state_, layout_, 0.0, dt_};
       for (Constraint* c : constraint_views_) c->update(ctx);
     }
-    solver_->configure(task_views_, priorities_, constraint_views_);
+    solver_->configure(task_views_, solverPriorities(), constraint_views_);
     if (solver_->hasPriorityMatrix() && first) {
       // The solver's initial alphas (strict levels, or a configured matrix).
       Eigen::MatrixXd alpha(numTasks(), numTasks());
@@ -383,6 +391,7 @@ void Controller::solveStep(const RobotState& state, double time) {
   output_.task_objectives.setConstant(std::numeric_limits<double>::quiet_NaN());
   output_.failed_level = -1;
   solver_->solve(ctx, task_views_, constraint_views_, output_);
+  if (output_.status == SolveStatus::Optimal) blend_.mix(ctx, task_views_, constraint_views_, output_);
   command_.iterations = output_.iterations;
   command_.status = output_.status;
   command_.cause = FailureCause{};

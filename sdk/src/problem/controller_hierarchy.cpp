@@ -77,9 +77,40 @@ void Controller::setHierarchy(const Levels& levels, double t, double duration) {
     alphas_.moveTo(PrioritySchedule::strictAlphas(priorities_, deleted_, numTasks()), t, t + duration);
     alphas_pending_ = true;
     for (int k = 0; k < numTasks(); ++k) command_.tasks[k].level = priorities_.levelOf(k);
-  } else {
-    configureSolver();  // hqp, tsid: the levels switch now; weighted ignores them
+  } else if (!beginBlend(t, duration)) {
+    configureSolver();  // hqp, tsid with instant switches: the levels switch now; weighted ignores them
   }
+}
+
+bool Controller::blendsLevelSwitches() const {
+  return blend_level_switches_ && !solver_->hasPriorityMatrix() && std::string(solver_->type()) != "weighted";
+}
+
+Priorities Controller::solverPriorities() const {
+  if (!solver_ || !blendsLevelSwitches()) return priorities_;
+  Priorities p;
+  for (const std::vector<int>& level : priorities_.levels) {
+    std::vector<int> kept;
+    for (const int t : level)
+      if (!deleted_[t]) kept.push_back(t);
+    if (!kept.empty()) p.levels.push_back(kept);
+  }
+  return p;
+}
+
+bool Controller::beginBlend(double t, double duration) {
+  if (!blendsLevelSwitches() || !(duration > 0.0) || !make_solver_) return false;
+  if (blend_.startsAt(t)) {  // changes of the same instant blend from the hierarchy before all of them
+    blend_.extendTo(t + duration);
+    configureSolver();
+    return true;
+  }
+  std::unique_ptr<HierarchySolver> next = blend_.takeSpare();
+  if (!next) next = make_solver_();
+  blend_.start(std::move(solver_), t, t + duration, layout_.size());
+  solver_ = std::move(next);
+  configureSolver();
+  return true;
 }
 
 void Controller::insertTask(const ConfigNode& task_config, int level, double t, double duration) {
@@ -92,6 +123,7 @@ void Controller::insertTask(const ConfigNode& task_config, int level, double t, 
   if (numTasks() != n + 1) return;
   deleted_[n] = 1;
   active_weight_[n] = tasks_[n]->weight();
+  if (blendsLevelSwitches()) configureSolver();  // the solver in force leaves the new task out
   if (solver_->hasPriorityMatrix()) {
     std::vector<int> keep(static_cast<std::size_t>(numTasks()));
     for (int k = 0; k < numTasks(); ++k) keep[k] = k < n ? k : -1;
@@ -114,7 +146,13 @@ void Controller::insertTask(const std::string& name, double t, double duration) 
     alphas_pending_ = true;
     return;
   }
-  // weighted: a cosine ramp of the weight; hqp, tsid: the weight at t + duration.
+  if (blendsLevelSwitches()) {  // hqp, tsid: the new solver has the task in its level, at its weight
+    weight_ramps_[i].active = false;
+    tasks_[i]->setWeight(active_weight_[i]);
+    if (!beginBlend(t, duration)) configureSolver();
+    return;
+  }
+  // weighted: a cosine ramp of the weight; hqp, tsid with instant switches: the weight at t + duration.
   const bool blend = std::string(solver_->type()) == "weighted";
   weight_ramps_[i] = ScalarRamp{tasks_[i]->weight(), active_weight_[i], blend ? t : t + duration, t + duration, true};
 }
@@ -131,7 +169,10 @@ void Controller::deleteTask(const std::string& name, double t, double duration) 
   }
   const bool blend = std::string(solver_->type()) == "weighted";
   active_weight_[i] = weight_ramps_[i].active ? weight_ramps_[i].to : tasks_[i]->weight();
+  // hqp, tsid: the weight goes to 0 at t + duration, and with blended
+  // switches the new solver leaves the task out of its levels from t on.
   weight_ramps_[i] = ScalarRamp{tasks_[i]->weight(), 0.0, blend ? t : t + duration, t + duration, true};
+  if (!beginBlend(t, duration) && blendsLevelSwitches()) configureSolver();
 }
 
 bool Controller::isDeleted(const std::string& name) const { return isDeleted(taskIndex(name)); }
@@ -207,7 +248,7 @@ double Controller::lastPriorityChange(int task) const {
 bool Controller::hierarchyChanging(int i, double time) const {
   if (deleted_[i]) return true;
   if (solver_->hasPriorityMatrix()) return time < alphas_.lastChange(i);
-  return weight_ramps_[i].active;
+  return weight_ramps_[i].active || blend_.active(time);
 }
 
 void Controller::applySchedules(double time) {

@@ -84,6 +84,8 @@ struct ArmForceSpec {
 /// (docs/sandbox.md): the papers' scenarios run 10-40 s; a typo such as 1e6
 /// must not run for days.
 constexpr double kMaxScenarioDuration = 600.0;
+/// The most Bullet steps per control period `physics_substeps:` may ask for.
+constexpr int kMaxPhysicsSubsteps = 100;
 /// The deepest priority level an `insert` event may name (-1: a new lowest level).
 constexpr int kMaxScenarioLevel = 1000;
 
@@ -94,6 +96,7 @@ struct Scenario {
   double duration = 1.0;
   bool gravity = true;
   bool end_stops = true;      ///< `end_stops:` Bullet joint limits at the URDF's (SimulationOptions::joint_end_stops)
+  int physics_substeps = 1;   ///< `physics_substeps:` Bullet steps per control period (SimulationOptions::substeps)
   std::vector<SceneObjectSpec> scene;
   std::vector<ScenarioEvent> timeline;  ///< Sorted by `at` (stable).
   /// The state machine (the SDK's TaskSequencer, docs/sequencing.md): its

@@ -3,7 +3,8 @@
 // the robot built from its URDF (buildBulletMultiBody, colliders from the
 // URDF's collision geometry) and the scene objects. Torque control: each
 // period the caller reads (q, v), computes the torques, applies them, and the
-// world steps once with the fixed step `period`. The conversions between
+// world advances by `period` (physics_substeps Bullet steps of period / substeps,
+// the torques held). The conversions between
 // Bullet and Hierarch's conventions are BulletStateMapping's. step() and the
 // queries do not allocate.
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
@@ -30,7 +31,11 @@
 namespace hierarch::sandbox {
 
 struct SimulationOptions {
-  double period = 0.001;  ///< Fixed Bullet step = the controller's control period (s).
+  double period = 0.001;  ///< The controller's control period (s): one step() advances the world by it.
+  /// Bullet steps of period / substeps within one step(), the torques and
+  /// external forces held over the period (a zero-order hold on a finer
+  /// plant integration). 1: one Bullet step of `period`.
+  int substeps = 1;
   bool gravity = true;    ///< The model's gravity vector, or none.
   double robot_friction = 0.8;
   /// Bullet joint-limit constraints at the URDF's position limits (the
@@ -60,7 +65,8 @@ class SimulationWorld : public NormalForceSource {
   void readRobotState(RobotState& state) const;
   /// Actuated joint torques for the next step (size model.numActuated()).
   void setTorques(const VectorX& tau);
-  /// One Bullet step of `period` with the torques, the spring forces and the external force.
+  /// Advances the world by `period`: `substeps` Bullet steps, each with the
+  /// torques, the spring forces and the external force.
   void step();
   /// An external force (N, world axes) on a robot link (robotLink(), >= -1),
   /// applied at `point` (world) during every following step until cleared.
@@ -68,6 +74,9 @@ class SimulationWorld : public NormalForceSource {
   void clearExternalForce() { external_link_ = kNoLink; }
   double time() const { return time_; }
   double period() const { return options_.period; }
+  /// The length of one Bullet step: period / substeps. Contact forces are
+  /// the last Bullet step's impulses divided by it.
+  double substepLength() const { return options_.period / options_.substeps; }
 
   /// A scenario's `robot_colliders:` entry: the primitive on the Bullet link
   /// of spec.frame (a URDF link), at spec.pose in that link's frame, with the

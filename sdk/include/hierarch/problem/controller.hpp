@@ -1,6 +1,7 @@
 #pragma once
 // The controller: owns the model, data, tasks, constraints and the hierarchy
 // solver, and turns a robot state into a Command once per control period.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "hierarch/problem/fallback_policy.hpp"
 #include "hierarch/problem/hierarchy_solver.hpp"
 #include "hierarch/problem/priority_schedule.hpp"
+#include "hierarch/problem/solution_blend.hpp"
 #include "hierarch/registry/plugin_registry.hpp"
 
 namespace hierarch {
@@ -85,7 +87,10 @@ class Controller {
   // runs over [t, t + duration] inside update(), which stays allocation-free.
   // What each solver does: with a priority matrix (ghc, ghc-quasistatic) the
   // alphas follow cosine ramps (GHC eq. 20); weighted ramps the weights of
-  // inserted and deleted tasks; hqp and tsid switch levels at t and insert or
+  // inserted and deleted tasks; hqp and tsid (`level_switches: blend`, the
+  // default) solve the hierarchy before and after the change over the
+  // duration and blend the two solutions by the same cosine (SolutionBlend);
+  // with `level_switches: instant` they switch levels at t and insert or
   // delete a task at t + duration (its weight 0 until then / from then on).
   // Unknown names, bad levels and bad sizes throw ConfigError.
 
@@ -127,6 +132,16 @@ class Controller {
   Controller(Model model, double dt);
   void readSolver(const ConfigNode& config, const ControllerOverrides& overrides);
   void configureSolver();
+  /// hqp, tsid under `level_switches: blend`: the solver in force goes on
+  /// solving the hierarchy before the change over [t, t + duration]; a new
+  /// instance, configured now, solves the one after it. False (nothing
+  /// done) when the solver or the configuration does not blend.
+  bool beginBlend(double t, double duration);
+  bool blendsLevelSwitches() const;
+  /// The levels the solver is configured with: priorities_, less the
+  /// deleted tasks when level switches blend (they leave the levels instead
+  /// of taking weight 0).
+  Priorities solverPriorities() const;
   void resizeSchedules();
   void pushPriorities();
   void applySchedules(double time);
@@ -154,6 +169,9 @@ class Controller {
   std::vector<Constraint*> constraint_views_;
   Priorities priorities_;
   std::unique_ptr<HierarchySolver> solver_;
+  std::function<std::unique_ptr<HierarchySolver>()> make_solver_;  ///< A new instance of the configured solver.
+  bool blend_level_switches_ = true;  ///< `level_switches: blend` (default) or `instant`.
+  SolutionBlend blend_;
   SolverOutput output_;
   Command command_;
   FallbackPolicy fallback_;
