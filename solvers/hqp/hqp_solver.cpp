@@ -29,7 +29,10 @@
 //                     regularization: w_r (default 1e-9, > 0), relative to each level's scale,
 //                     refinement_steps: (default 3, >= 0) proximal-point re-solves per level at most,
 //                     rank_tolerance: (default 1e-7) relative rank threshold: directions a level
-//                     sees more weakly than this count as its null space.
+//                     sees more weakly than this count as its null space,
+//                     torque_elimination: (default true) the hard equalities' null space with
+//                     the torques eliminated first (torque_eliminated_null_space.hpp); false:
+//                     by the Householder LQ of all the hard rows (the former path, same results).
 #include <algorithm>
 #include <cmath>
 
@@ -37,6 +40,7 @@
 #include "../row_space_elimination.hpp"
 #include "level_trace.hpp"
 #include "singular_value_filter.hpp"
+#include "torque_eliminated_null_space.hpp"
 #include "hierarch/problem/hierarchy_solver.hpp"
 #include "hierarch/registry/plugin_api.hpp"
 
@@ -67,7 +71,9 @@ class HqpSolver final : public HierarchySolver {
   /// Each refinement step re-solves every level's QP (docs/solvers.md).
   static constexpr int kMaxRefinementSteps = 100;
 
-  explicit HqpSolver(const SolverSetup& setup) : nx_(setup.layout.size()), make_qp_(setup.make_qp) {
+  explicit HqpSolver(const SolverSetup& setup)
+      : nx_(setup.layout.size()), nv_(setup.layout.nv()), na_(setup.layout.numActuated()),
+        nw_(setup.layout.numWrenches()), make_qp_(setup.make_qp) {
     regularization_ = setup.config.get<double>("regularization", 1e-9);
     if (!(regularization_ > 0.0)) setup.config.failAt("regularization", "must be positive (it keeps every level's QP strictly convex)");
     rank_tolerance_ = setup.config.get<double>("rank_tolerance", 1e-7);
@@ -77,6 +83,7 @@ class HqpSolver final : public HierarchySolver {
     singular_threshold_ = setup.config.get<double>("singular_threshold", kDefaultSingularThreshold);
     if (!(singular_threshold_ > 0.0)) setup.config.failAt("singular_threshold", "must be positive");
     refinement_steps_ = setup.config.boundedInt("refinement_steps", 3, 0, kMaxRefinementSteps);
+    eliminate_torques_ = setup.config.get<bool>("torque_elimination", true);
     const std::string trace = setup.config.get<std::string>("trace", "");
     if (!trace.empty() && !trace_.open(trace)) setup.config.failAt("trace", "cannot write '" + trace + "'");
   }
@@ -95,6 +102,7 @@ class HqpSolver final : public HierarchySolver {
     ain_x_ = VectorX::Zero(n_in_);
     Z_ = MatrixX::Identity(nx_, nx_);
     x_ = VectorX::Zero(nx_);
+    torques_.reserve(nv_, na_, nw_, n_eq_);
     // Upper bound of every level's QP size: n minus the hard equalities (exact
     // when they have full row rank; a bigger null space grows it once).
     cap_ = std::max(nx_ - n_eq_, 0);
@@ -147,13 +155,7 @@ class HqpSolver final : public HierarchySolver {
     if (trace_.on()) trace_.nextStep();
     int c0 = 0;  // Z_.rightCols(nx_ - c0) spans the current feasible directions
     if (n_eq_ > 0) {
-      // x = minimum-norm solution of C x = d (pseudo-inverse through the LQ).
-      AZ_.topRows(n_eq_) = C_.topRows(n_eq_);
-      res_.head(n_eq_) = d_.head(n_eq_);
-      const double scale = std::max(1.0, solvers::maxAbsEntry(C_.topRows(n_eq_)));
-      const int rank = solvers::eliminateRowSpace(AZ_.block(0, 0, n_eq_, nx_), Z_.block(0, 0, nx_, nx_), rank_tolerance_ * scale, perm_, work_);
-      solveTrapezoidal(n_eq_, rank, c0);
-      c0 += rank;
+      c0 = eliminateHardEqualities();
       res_.head(n_eq_).noalias() = C_.topRows(n_eq_) * x_;
       const double violation = solvers::maxAbsEntry(res_.head(n_eq_) - d_.head(n_eq_));
       if (!(violation <= 1e-8 * (1.0 + solvers::maxAbsEntry(d_.head(n_eq_))))) {
@@ -225,6 +227,27 @@ class HqpSolver final : public HierarchySolver {
   }
 
  private:
+  /// x = minimum-norm solution of C x = d, Z_.rightCols(nx_ - rank) a basis of
+  /// null(C); returns rank(C). With the torques eliminated first when the
+  /// equation of motion defines them (torque_eliminated_null_space.hpp), else
+  /// by the LQ of C itself (pseudo-inverse through the LQ). Same subspace, same
+  /// metric, same x to rounding.
+  int eliminateHardEqualities() {
+    const double scale = std::max(1.0, solvers::maxAbsEntry(C_.topRows(n_eq_)));
+    const double tol = rank_tolerance_ * scale;
+    if (eliminate_torques_) {
+      const int rank = torques_.eliminate(C_.topRows(n_eq_), d_.head(n_eq_), tol, Z_, x_);
+      if (rank >= 0) return rank;
+      Z_.setIdentity();
+      x_.setZero();
+    }
+    AZ_.topRows(n_eq_) = C_.topRows(n_eq_);
+    res_.head(n_eq_) = d_.head(n_eq_);
+    const int rank = solvers::eliminateRowSpace(AZ_.block(0, 0, n_eq_, nx_), Z_.block(0, 0, nx_, nx_), tol, perm_, work_);
+    solveTrapezoidal(n_eq_, rank, 0);
+    return rank;
+  }
+
   /// min |x + Z z|^2 over the remaining free directions, under the inequalities.
   bool solveLeastNormLevel(int c0, SolverOutput& out, SolveStatus& worst) {
     const int r = nx_ - c0;
@@ -406,7 +429,9 @@ class HqpSolver final : public HierarchySolver {
     out.x.setZero();
   }
 
-  int nx_;
+  int nx_, nv_, na_, nw_;
+  bool eliminate_torques_ = true;  // `torque_elimination`
+  solvers::TorqueEliminatedNullSpace torques_;
   // Damping of a level's seen directions when their curvature is too small for
   // the backend's Cholesky (relative to the level's scale; see solveLevel()).
   static constexpr double kSeenDamping = 1e-12;
