@@ -127,7 +127,7 @@ class HqpSolver final : public HierarchySolver {
     res_ = VectorX::Zero(max_rows);
     AZ_ = MatrixX::Zero(max_rows, nx_);
     perm_.assign(max_rows, 0);
-    work_ = VectorX::Zero(std::max(nx_, max_rows) + 1);
+    work_ = VectorX::Zero(std::max(nx_, max_rows) + 1 + max_rows);  // eliminateRowSpace's row norms last
     configured_ = !levels_.empty();
   }
 

@@ -43,7 +43,7 @@ class TorqueEliminatedNullSpace {
     yp_ = VectorX::Zero(ny_);
     coords_ = VectorX::Zero(ny_ + na);
     order_.assign(rows, 0);
-    work_ = VectorX::Zero(std::max(ny_, rows) + 1);
+    work_ = VectorX::Zero(std::max(ny_, rows) + 1 + rows);  // eliminateRowSpace's row norms last
     torque_row_.assign(na, -1);
     defines_torque_.assign(rows, 0);
   }

@@ -50,6 +50,7 @@
 #include <memory>
 
 #include "../max_abs_entry.hpp"
+#include "../compact_wy.hpp"
 #include "../row_space_elimination.hpp"
 #include "hierarch/model/centroidal.hpp"
 #include "hierarch/config/config_error.hpp"
@@ -123,7 +124,10 @@ class TsidSolver final : public HierarchySolver {
     Z_ = MatrixX::Identity(ny_, ny_);
     y_ = VectorX::Zero(ny_);
     order_.assign(max_rows, 0);
-    scratch_ = VectorX::Zero(std::max(max_rows, ny_) + 1);
+    scratch_ = VectorX::Zero(std::max(max_rows, ny_) + 1 + max_rows);  // the eliminations' row norms last
+    coordinates_ = VectorX::Zero(ny_);
+    reflectors_.reserve(ny_, std::min(max_rows, ny_));
+    blocked_.reserve(ny_, std::min(max_rows, ny_));
     configured_ = !stages_.empty() || mode_ != Distribution::None;
     if (mode_ != Distribution::None) {
       // Which constraint declares each contact (its enabled() is read every solve).
@@ -178,7 +182,7 @@ class TsidSolver final : public HierarchySolver {
     y_.setZero();
     int c0 = 0;
     if (m > 0) {
-      c0 = step(m, 0);
+      c0 = step(m, 0, true, true);
       c_.head(m).noalias() = Ay_.topRows(m) * y_;
       const double violation = solvers::maxAbsEntry(c_.head(m) - by_.head(m));
       if (!(violation <= 1e-8 * (1.0 + solvers::maxAbsEntry(by_.head(m))))) {
@@ -201,15 +205,16 @@ class TsidSolver final : public HierarchySolver {
       by_.head(nw_).noalias() = C_ * f_;
       c0 = step(nw_, c0);
     }
-    for (const auto& stage : stages_) {
+    for (std::size_t s = 0; s < stages_.size(); ++s) {
       if (c0 == ny_) break;  // no freedom left
       int rows = 0;
-      for (const int t : stage) {
+      for (const int t : stages_[s]) {
         const Task& task = *tasks[t];
         if (!(task.weight() > 0.0) || task.dimension() == 0) continue;
         rows = reduce(task.matrix(), task.vector(), std::sqrt(task.weight()), rows);
       }
-      if (rows > 0) c0 = step(rows, c0);
+      // The last stage's null space is not used: its basis is left as it is.
+      if (rows > 0) c0 = step(rows, c0, s + 1 < stages_.size());
     }
     if (mode_ == Distribution::MinTorque && !minimizeTorque()) {
       out.status = SolveStatus::Infeasible;
@@ -245,23 +250,47 @@ class TsidSolver final : public HierarchySolver {
   }
 
   // One stage on rows [0, m) of Ay_, by_: y += Z (A Z)^+ (b - A y), then Z
-  // loses the directions these rows fix. Returns the new first free column.
-  int step(int m, int c0) {
+  // loses the directions these rows fix (when `basis_needed`: a later stage
+  // uses it). Returns the new first free column.
+  // The solve's first step starts from Z = I, y = 0 (`identity`): B = A, and
+  // the rotated basis is the product of the reflections itself.
+  int step(int m, int c0, bool basis_needed = true, bool identity = false) {
     const int r = ny_ - c0;
     auto Zr = Z_.rightCols(r);
-    B_.topLeftCorner(m, r).noalias() = Ay_.topRows(m) * Zr;
     c_.head(m) = by_.head(m);
-    c_.head(m).noalias() -= Ay_.topRows(m) * y_;
+    if (identity) {
+      B_.topLeftCorner(m, r) = Ay_.topRows(m);
+    } else {
+      if (m <= kFewRows) {  // a matrix-vector product per row: cheaper than a blocked product here
+        for (int i = 0; i < m; ++i) B_.row(i).head(r).noalias() = Ay_.row(i) * Zr;
+      } else {
+        B_.topLeftCorner(m, r).noalias() = Ay_.topRows(m) * Zr;
+      }
+      c_.head(m).noalias() -= Ay_.topRows(m) * y_;
+    }
     const double scale = std::max(1.0, solvers::maxAbsEntry(B_.topLeftCorner(m, r)));
-    const int rank = solvers::eliminateRowSpace(B_.block(0, 0, m, r), Z_.block(0, c0, ny_, r), rank_tolerance_ * scale, order_, scratch_);
+    const int rank = solvers::factorRowSpace(B_.block(0, 0, m, r), rank_tolerance_ * scale, order_, reflectors_, scratch_);
     if (rank == 0) return c0;
     for (int i = 0; i < m; ++i) scratch_[i] = c_[order_[i]];
     c_.head(m) = scratch_.head(m);
     solvers::solveInEliminatedRowSpace(B_.block(0, 0, m, rank), c_.head(m), rank, scratch_);
-    y_.noalias() += Z_.middleCols(c0, rank) * c_.head(rank);
+    if (identity) {
+      blocked_.formProduct(reflectors_, Z_.block(0, 0, ny_, ny_));
+      y_.noalias() = Z_.leftCols(rank) * c_.head(rank);
+      return rank;
+    }
+    // y += (Z Q) [c; 0] as Z (Q [c; 0]): the rotated basis is not needed for it.
+    auto u = coordinates_.head(r);
+    u.setZero();
+    u.head(rank) = c_.head(rank);
+    solvers::rotateCoordinates(reflectors_, u);
+    y_.noalias() += Zr * u;
+    if (basis_needed && rank < r) blocked_.applyOnTheRight(reflectors_, Z_.block(0, c0, ny_, r));
     return c0 + rank;
   }
 
+  // Stages of at most this many rows get A Z row by row (measured on the humanoid: 33.5 -> 31.2 us).
+  static constexpr int kFewRows = 6;
   enum class Distribution { None, Momentum, MinTorque };
 
   // The recursion has no inequalities: every constraint's inequality rows
@@ -368,7 +397,7 @@ class TsidSolver final : public HierarchySolver {
     gram_ldlt_.compute(MatrixX::Identity(ng, ng));  // sized, its state defined (not the size constructor: UB on copy)
     residual_ = VectorX::Zero(ng);
     order_f_.assign(std::max(6, nf_), 0);
-    scratch_f_ = VectorX::Zero(nf_ + 7);
+    scratch_f_ = VectorX::Zero(std::max(6, nf_) + 1 + 6);
     if (mode_ != Distribution::MinTorque) return;
     nz_ = nf_ - 6;
     n_in_ = 0;
@@ -565,6 +594,9 @@ class TsidSolver final : public HierarchySolver {
   MatrixX T_, Ay_, B_, Z_;
   VectorX t_, by_, c_, y_, scratch_;
   std::vector<int> order_;
+  solvers::RowSpaceReflectors reflectors_;  // of the current stage (step())
+  solvers::CompactWY blocked_;
+  VectorX coordinates_;
 };
 
 }  // namespace
