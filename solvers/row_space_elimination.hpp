@@ -2,9 +2,11 @@
 // Null-space bookkeeping shared by the hqp and tsid solvers: row-pivoted
 // Householder (LQ) elimination of a block of rows against the free directions
 // Z, and the least-squares step in the eliminated row space.
-// eliminateRowSpace() applies each reflection to Z as it is made (the
-// reference); factorRowSpace() keeps them (RowSpaceReflectors) for one blocked
-// update of Z afterwards (compact_wy.hpp), or none when Z is not needed again.
+// eliminateRowSpace() applies each reflection to Z as it is made;
+// factorRowSpace() keeps them (RowSpaceReflectors), for a caller that may not
+// need the rotated Z (tsid's last stage). A blocked (compact WY) update of Z,
+// Z - (Z V) T V^T, was measured slower at these sizes (hqp on the humanoid,
+// 20 reflections on a 70 x 20 basis: 84 -> 132 us) and is not used.
 #include <Eigen/Householder>
 #include <algorithm>
 #include <cmath>
@@ -124,6 +126,14 @@ inline int factorRowSpace(Block B, double tol, std::vector<int>& order, RowSpace
   }
   q.count = rank;
   return rank;
+}
+
+/// Z (n x r) <- Z H_0 ... H_{count-1}, as eliminateRowSpace() does it (work:
+/// at least n entries).
+inline void applyReflectorsOnTheRight(const RowSpaceReflectors& q, Block Z, VectorX& work) {
+  const int r = static_cast<int>(Z.cols());
+  for (int i = 0; i < q.count; ++i)
+    Z.rightCols(r - i).applyHouseholderOnTheRight(q.V.col(i).segment(i + 1, r - i - 1), q.tau[i], work.data());
 }
 
 /// u <- H_0 ... H_{count-1} u (u: r entries): the coordinates, on the free

@@ -50,7 +50,6 @@
 #include <memory>
 
 #include "../max_abs_entry.hpp"
-#include "../compact_wy.hpp"
 #include "../row_space_elimination.hpp"
 #include "hierarch/model/centroidal.hpp"
 #include "hierarch/config/config_error.hpp"
@@ -127,7 +126,6 @@ class TsidSolver final : public HierarchySolver {
     scratch_ = VectorX::Zero(std::max(max_rows, ny_) + 1 + max_rows);  // the eliminations' row norms last
     coordinates_ = VectorX::Zero(ny_);
     reflectors_.reserve(ny_, std::min(max_rows, ny_));
-    blocked_.reserve(ny_, std::min(max_rows, ny_));
     configured_ = !stages_.empty() || mode_ != Distribution::None;
     if (mode_ != Distribution::None) {
       // Which constraint declares each contact (its enabled() is read every solve).
@@ -252,8 +250,7 @@ class TsidSolver final : public HierarchySolver {
   // One stage on rows [0, m) of Ay_, by_: y += Z (A Z)^+ (b - A y), then Z
   // loses the directions these rows fix (when `basis_needed`: a later stage
   // uses it). Returns the new first free column.
-  // The solve's first step starts from Z = I, y = 0 (`identity`): B = A, and
-  // the rotated basis is the product of the reflections itself.
+  // The solve's first step starts from Z = I, y = 0 (`identity`): B = A.
   int step(int m, int c0, bool basis_needed = true, bool identity = false) {
     const int r = ny_ - c0;
     auto Zr = Z_.rightCols(r);
@@ -274,18 +271,13 @@ class TsidSolver final : public HierarchySolver {
     for (int i = 0; i < m; ++i) scratch_[i] = c_[order_[i]];
     c_.head(m) = scratch_.head(m);
     solvers::solveInEliminatedRowSpace(B_.block(0, 0, m, rank), c_.head(m), rank, scratch_);
-    if (identity) {
-      blocked_.formProduct(reflectors_, Z_.block(0, 0, ny_, ny_));
-      y_.noalias() = Z_.leftCols(rank) * c_.head(rank);
-      return rank;
-    }
     // y += (Z Q) [c; 0] as Z (Q [c; 0]): the rotated basis is not needed for it.
     auto u = coordinates_.head(r);
     u.setZero();
     u.head(rank) = c_.head(rank);
     solvers::rotateCoordinates(reflectors_, u);
     y_.noalias() += Zr * u;
-    if (basis_needed && rank < r) blocked_.applyOnTheRight(reflectors_, Z_.block(0, c0, ny_, r));
+    if (basis_needed && rank < r) solvers::applyReflectorsOnTheRight(reflectors_, Z_.block(0, c0, ny_, r), scratch_);
     return c0 + rank;
   }
 
@@ -595,7 +587,6 @@ class TsidSolver final : public HierarchySolver {
   VectorX t_, by_, c_, y_, scratch_;
   std::vector<int> order_;
   solvers::RowSpaceReflectors reflectors_;  // of the current stage (step())
-  solvers::CompactWY blocked_;
   VectorX coordinates_;
 };
 
