@@ -56,6 +56,7 @@ hierarch_sdk_test(config_node_test config/config_node_test.cpp)
 hierarch_sdk_test(task_setters_test problem/task_setters_test.cpp)
 hierarch_sdk_test(robot_state_reader_test problem/robot_state_reader_test.cpp)
 hierarch_sdk_test(max_abs_entry_test solvers/max_abs_entry_test.cpp)
+hierarch_sdk_test(row_space_elimination_test solvers/row_space_elimination_test.cpp)
 hierarch_sdk_test(ghc_filtered_regularization_test solvers/ghc_filtered_regularization_test.cpp)
 hierarch_sdk_test(fixed_base_solvers_test solvers/fixed_base_solvers_test.cpp)
 hierarch_sdk_test(reader_mutation_test fuzz/reader_mutation_test.cpp)
@@ -186,6 +187,9 @@ add_dependencies(hierarchy_solvers_test hierarch_cli hierarch_plugin_tasks hiera
 hierarch_test(tsid_force_distribution_test solvers/tsid_force_distribution_test.cpp)
 add_dependencies(tsid_force_distribution_test hierarch_plugin_tasks hierarch_plugin_constraints
   hierarch_plugin_solver_tsid)
+# HQP with the torques eliminated first against the full elimination of the hard rows.
+hierarch_test(hqp_torque_elimination_test solvers/hqp_torque_elimination_test.cpp)
+add_dependencies(hqp_torque_elimination_test hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_hqp)
 # HQP's singularity-robust damping: the filter and the solver near a singularity.
 hierarch_test(hqp_singular_damping_test solvers/hqp_singular_damping_test.cpp)
 add_dependencies(hqp_singular_damping_test hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_hqp)

@@ -10,10 +10,9 @@
 namespace hierarch {
 namespace {
 
-long allocations(const std::string& config, const std::string& solver) {
-  auto controller = Controller::fromFile(std::string(HIERARCH_CONFIGS_DIR) + "/" + config, {solver, ""});
+long allocations(std::unique_ptr<Controller> controller) {
   RobotState state = controller->initialState();
-  EXPECT_EQ(controller->update(state, 0.0).status, SolveStatus::Optimal) << config << " " << solver;
+  EXPECT_EQ(controller->update(state, 0.0).status, SolveStatus::Optimal);
   state.v.setConstant(0.05);
   controller->update(state, 0.001);
   test::startCountingAllocations();
@@ -24,9 +23,31 @@ long allocations(const std::string& config, const std::string& solver) {
   return test::stopCountingAllocations();
 }
 
+long allocations(const std::string& config, const std::string& solver) {
+  SCOPED_TRACE(config + " " + solver);
+  return allocations(Controller::fromFile(std::string(HIERARCH_CONFIGS_DIR) + "/" + config, {solver, ""}));
+}
+
+// Both eliminations of the hard rows: the torques first (the default, on
+// these stacks), and the full one (torque_elimination: false).
 TEST(SolverNoAllocation, Hqp) {
   EXPECT_EQ(allocations("kuka_lwr4.yaml", "hqp"), 0);
   EXPECT_EQ(allocations("humanoid32_standing.yaml", "hqp"), 0);
+}
+
+TEST(SolverNoAllocation, HqpWithoutTorqueElimination) {
+  const std::string yaml = "robot: {urdf: " + std::string(HIERARCH_CONFIGS_DIR) +
+                           "/../models/humanoid32.urdf, base: floating}\n"
+                           "initial_state: {base_pose: [0, 0, 0.62, 0, 0, 0, 1]}\n"
+                           "tasks:\n"
+                           "  - {name: hand, type: cartesian, frame: l_hand, mode: position, kp: 30, kd: 12}\n"
+                           "  - {name: posture, type: posture, kp: 30, kd: 12}\n"
+                           "constraints:\n  - {name: dynamics, type: equation-of-motion}\n"
+                           "  - {name: torques, type: torque-limits}\n"
+                           "  - {name: lf, type: contact, frame: l_sole, contact_type: planar}\n"
+                           "  - {name: rf, type: contact, frame: r_sole, contact_type: planar}\n"
+                           "levels: [[hand], [posture]]\nsolver: {type: hqp, hqp: {torque_elimination: false}}\n";
+  EXPECT_EQ(allocations(Controller::fromConfig(ConfigNode::loadString(yaml, "full_elimination.yaml"))), 0);
 }
 
 // hqp near the straight-arm singularity of the KUKA, where the end
