@@ -1,4 +1,4 @@
-add_executable(hierarch_bench model_benchmarks.cpp qp_benchmarks.cpp solver_benchmarks.cpp)
+add_executable(hierarch_bench model_benchmarks.cpp qp_benchmarks.cpp solver_benchmarks.cpp hqp_warm_benchmarks.cpp)
 set_target_properties(hierarch_bench PROPERTIES OUTPUT_NAME hierarch-bench)
 target_link_libraries(hierarch_bench PRIVATE hierarch benchmark::benchmark benchmark::benchmark_main hierarch_warnings)
 get_filename_component(HIERARCH_BENCH_SHARED_MODELS_DIR ${PROJECT_SOURCE_DIR}/../shared/models ABSOLUTE)

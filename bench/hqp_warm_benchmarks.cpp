@@ -1,0 +1,105 @@
+// HQP in a control loop (issue #13: "hqp warm, 38 variables, 4-5 levels with
+// bounds, neighbouring problems"). The floating-base humanoid32 (nv = 38: the
+// cascade's variables once the torques are eliminated, q'' in R^38, 32 free
+// after the floating-base rows), no contact, as HQP/humanoid32/N of
+// hierarch-bench; 4 Cartesian position tasks and the posture, each its own
+// level (5 levels); torque limits and one-period joint-velocity limits
+// (limit 0.55 rad/s, period 0.02 s, |v| <= 0.5: bounds on q'' that are active
+// at the optimum), and a second case on both feet (planar contacts, friction
+// cones: 50 variables [q'', w]).
+// A trajectory of 64 neighbouring states (q advanced by v dt, v by a small
+// smooth change, dt 1 ms) is recorded first; each iteration takes the next
+// state, updates the rows untimed and times HierarchySolver::solve alone, the
+// level QPs warm from the previous step, as a control loop would.
+// Names: HqpWarm/humanoid32/{free,feet}. Run:
+//   taskset -c 1 build/bin/hierarch-bench --benchmark_filter=HqpWarm --benchmark_repetitions=3
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <random>
+#include <sstream>
+
+#include "hierarch/model.hpp"
+#include "hierarch/problem/controller.hpp"
+
+namespace hierarch {
+namespace {
+
+std::unique_ptr<Controller> warmController(bool feet) {
+  std::mt19937 rng(2026);
+  auto U = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+  const char* frames[] = {"l_hand", "r_hand", "head", "l_forearm"};
+  std::ostringstream y;
+  y << "robot: {urdf: " << HIERARCH_MODELS_DIR << "/humanoid32.urdf, base: floating}\n"
+    << "initial_state: {base_pose: [0, 0, 0.62, 0, 0, 0, 1]}\ncontrol_period: 0.02\ntasks:\n";
+  for (int k = 0; k < 4; ++k)
+    y << "  - {name: t" << k << ", type: cartesian, frame: " << frames[k] << ", mode: position, target: [" << U(-0.4, 0.4)
+      << ", " << U(-0.4, 0.4) << ", " << U(0.3, 1.0) << "], kp: " << U(10, 100) << ", kd: 10}\n";
+  y << "  - {name: posture, type: posture, kp: 30, kd: 10}\n"
+    << "constraints:\n  - {name: dynamics, type: equation-of-motion}\n"
+    << "  - {name: torques, type: torque-limits}\n"
+    << "  - {name: velocities, type: joint-velocity-limits, limit: 0.55}\n";
+  if (feet)
+    y << "  - {name: lf, type: contact, frame: l_sole, contact_type: planar}\n"
+         "  - {name: rf, type: contact, frame: r_sole, contact_type: planar}\n"
+         "  - {name: lf_cone, type: friction-cone, contact: lf, mu: 0.5}\n"
+         "  - {name: rf_cone, type: friction-cone, contact: rf, mu: 0.5}\n";
+  y << "levels: [[t0], [t1], [t2], [t3], [posture]]\nsolver: {type: hqp}\n";
+  return Controller::fromConfig(ConfigNode::loadString(y.str(), "hqp_warm.yaml"));
+}
+
+std::vector<RobotState> neighbouringStates(const Controller& c, int count) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  RobotState s = c.initialState();
+  for (int k = 7; k < c.model().nq; ++k) s.q[k] += 0.3 * u(rng);
+  for (int k = 0; k < c.model().nv; ++k) s.v[k] = 0.4 * u(rng);
+  const VectorX drift = VectorX::NullaryExpr(c.model().nv, [&] { return 0.05 * u(rng); });
+  std::vector<RobotState> states;
+  for (int i = 0; i < count; ++i) {
+    states.push_back(s);
+    integrate(c.model(), s.q, s.v, 1e-3, s.q);
+    s.v += 1e-3 * drift;
+  }
+  return states;
+}
+
+void BM_HqpWarm(benchmark::State& st, bool feet) {
+  auto controller = warmController(feet);
+  Controller& ctl = *controller;
+  const std::vector<RobotState> states = neighbouringStates(ctl, 64);
+  Data data(ctl.model());
+  std::vector<Task*> tasks;
+  std::vector<Constraint*> constraints;
+  for (int i = 0; i < ctl.numTasks(); ++i) tasks.push_back(&ctl.task(i));
+  for (int i = 0; i < ctl.numConstraints(); ++i) constraints.push_back(&ctl.constraint(i));
+  SolverOutput out;
+  out.x = VectorX::Zero(ctl.layout().size());
+  std::size_t step = 0, failures = 0;
+  long iterations = 0;
+  for (auto _ : st) {
+    const RobotState& s = states[step % states.size()];
+    computeControlQuantities(ctl.model(), data, s);
+    const ControlContext ctx{ctl.model(), data, s, ctl.layout(), 0.001 * static_cast<double>(step), 0.02};
+    for (Task* t : tasks) t->update(ctx);
+    for (Constraint* c : constraints) c->update(ctx);
+    const auto start = std::chrono::steady_clock::now();
+    ctl.solver().solve(ctx, tasks, constraints, out);
+    const auto stop = std::chrono::steady_clock::now();
+    st.SetIterationTime(std::chrono::duration<double>(stop - start).count());
+    benchmark::DoNotOptimize(out.x.data());
+    if (out.status != SolveStatus::Optimal) ++failures;
+    iterations += out.iterations;
+    ++step;
+  }
+  st.counters["variables"] = ctl.model().nv + (feet ? 12 : 0);
+  st.counters["levels"] = 5;
+  st.counters["qp_iterations_per_step"] = static_cast<double>(iterations) / static_cast<double>(std::max<std::size_t>(step, 1));
+  st.counters["failures"] = static_cast<double>(failures);
+}
+
+BENCHMARK_CAPTURE(BM_HqpWarm, free, false)->Name("HqpWarm/humanoid32/free")->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_HqpWarm, feet, true)->Name("HqpWarm/humanoid32/feet")->UseManualTime()->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace hierarch
