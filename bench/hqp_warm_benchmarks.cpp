@@ -9,13 +9,15 @@
 // cones: 50 variables [q'', w]).
 // A trajectory of 64 neighbouring states (q advanced by v dt, v by a small
 // smooth change, dt 1 ms) is recorded first; each iteration takes the next
-// state, updates the rows untimed and times HierarchySolver::solve alone, the
-// level QPs warm from the previous step, as a control loop would.
+// state, updates the rows untimed and times HierarchySolver::solve alone (the
+// thread's CPU time, reported as the manual time), the level QPs warm from the
+// previous step, as a control loop would. The CPU column is the whole iteration.
 // Names: HqpWarm/humanoid32/{free,feet}. Run:
 //   taskset -c 1 build/bin/hierarch-bench --benchmark_filter=HqpWarm --benchmark_repetitions=3
 #include <benchmark/benchmark.h>
 
-#include <chrono>
+#include <time.h>
+
 #include <random>
 #include <sstream>
 
@@ -24,6 +26,13 @@
 
 namespace hierarch {
 namespace {
+
+// The thread's CPU time: the solve's own time, also on a machine shared with other work.
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 std::unique_ptr<Controller> warmController(bool feet) {
   std::mt19937 rng(2026);
@@ -83,10 +92,9 @@ void BM_HqpWarm(benchmark::State& st, bool feet) {
     const ControlContext ctx{ctl.model(), data, s, ctl.layout(), 0.001 * static_cast<double>(step), 0.02};
     for (Task* t : tasks) t->update(ctx);
     for (Constraint* c : constraints) c->update(ctx);
-    const auto start = std::chrono::steady_clock::now();
+    const double start = threadCpuSeconds();
     ctl.solver().solve(ctx, tasks, constraints, out);
-    const auto stop = std::chrono::steady_clock::now();
-    st.SetIterationTime(std::chrono::duration<double>(stop - start).count());
+    st.SetIterationTime(threadCpuSeconds() - start);
     benchmark::DoNotOptimize(out.x.data());
     if (out.status != SolveStatus::Optimal) ++failures;
     iterations += out.iterations;

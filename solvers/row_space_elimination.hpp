@@ -5,8 +5,8 @@
 // eliminateRowSpace() applies each reflection to Z as it is made;
 // factorRowSpace() keeps them (RowSpaceReflectors), for a caller that may not
 // need the rotated Z (tsid's last stage). A blocked (compact WY) update of Z,
-// Z - (Z V) T V^T, was measured slower at these sizes (hqp on the humanoid,
-// 20 reflections on a 70 x 20 basis: 84 -> 132 us) and is not used.
+// Z - (Z V) T V^T, was tried and measured slower at these sizes (hqp's and
+// tsid's humanoid benchmarks, bases of 38-70 rows, 3-20 reflections); not kept.
 #include <Eigen/Householder>
 #include <algorithm>
 #include <cmath>

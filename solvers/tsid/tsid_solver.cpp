@@ -281,7 +281,8 @@ class TsidSolver final : public HierarchySolver {
     return c0 + rank;
   }
 
-  // Stages of at most this many rows get A Z row by row (measured on the humanoid: 33.5 -> 31.2 us).
+  // Stages of at most this many rows get A Z row by row (faster than the blocked product, measured on
+  // TSID/humanoid32/4's 3-row Cartesian stages).
   static constexpr int kFewRows = 6;
   enum class Distribution { None, Momentum, MinTorque };
 
