@@ -6,7 +6,7 @@ each phase and the rest.
 
   build/bin/hierarch sandbox run sandbox/scenarios/k3_ghc_vs_hqp.yaml --solver hqp \\
       --set 'controller.solver.hqp={trace: /tmp/k3_trace.csv}' --out /tmp/k3_hqp
-  sandbox/sweeps/hqp_trace_summary.py /tmp/k3_trace.csv --phases 0,8,16,24,32,40 --log /tmp/k3_hqp/log.csv
+  sandbox/sweeps/hqp_trace_summary.py /tmp/k3_trace.csv --phases 0,12,24,36,48,60 --log /tmp/k3_hqp/log.csv
 
 Per phase and level: the rank kept, the smallest seen singular value relative
 to the level's largest (min / 10th percentile / median), the steps where it is
@@ -69,7 +69,7 @@ def summarise_jerk(path, bounds):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("trace")
-    parser.add_argument("--phases", default="0,8,16,24,32,40", help="phase boundaries in s")
+    parser.add_argument("--phases", default="0,12,24,36,48,60", help="phase boundaries in s")
     parser.add_argument("--dt", type=float, default=0.001, help="control period (s): trace step -> time")
     parser.add_argument("--log", help="the run's log.csv: integrated jerk per phase")
     args = parser.parse_args()

@@ -81,6 +81,24 @@ TEST(ControllerNoAllocation, RunTimeHierarchyRampsInEverySolver) {
   }
 }
 
+// hqp and tsid blend a level switch with a second solver instance,
+// configured by setHierarchy: its very first update does not allocate either.
+TEST(ControllerNoAllocation, BlendedLevelSwitchFromItsFirstUpdate) {
+  for (const char* solver : {"hqp", "tsid"}) {
+    SCOPED_TRACE(solver);
+    auto controller = Controller::fromFile(std::string(HIERARCH_CONFIGS_DIR) + "/kuka_lwr4.yaml", {solver, ""});
+    RobotState state = controller->initialState();
+    controller->update(state, 0.0);
+    controller->update(state, 0.001);
+    controller->setHierarchy({{"elbow"}, {"end_effector"}, {"posture"}}, 0.002, 0.1);
+    test::startCountingAllocations();
+    const Command& cmd = controller->update(state, 0.002);
+    controller->update(state, 0.05);
+    EXPECT_EQ(test::stopCountingAllocations(), 0);
+    EXPECT_EQ(cmd.status, SolveStatus::Optimal);
+  }
+}
+
 }  // namespace
 }  // namespace hierarch
 
