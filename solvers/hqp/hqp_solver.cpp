@@ -92,6 +92,7 @@ class HqpSolver final : public HierarchySolver {
 
   void configure(const std::vector<Task*>& tasks, const Priorities& priorities,
                  const std::vector<Constraint*>& constraints) override {
+    trace_.claim();  // a blended level switch's new instance traces from now on
     n_eq_ = 0, n_in_ = 0;
     for (const Constraint* c : constraints) n_eq_ += c->numEqualities(), n_in_ += c->numInequalities();
     C_ = MatrixX::Zero(std::max(n_eq_, 1), nx_);
@@ -131,7 +132,7 @@ class HqpSolver final : public HierarchySolver {
     configured_ = !levels_.empty();
   }
 
-  void solve(const ControlContext&, const std::vector<Task*>& tasks, const std::vector<Constraint*>& constraints,
+  void solve(const ControlContext& ctx, const std::vector<Task*>& tasks, const std::vector<Constraint*>& constraints,
              SolverOutput& out) override {
     out.iterations = 0;
     if (!configured_) {
@@ -152,7 +153,7 @@ class HqpSolver final : public HierarchySolver {
     }
     Z_.setIdentity();
     x_.setZero();
-    if (trace_.on()) trace_.nextStep();
+    if (trace_.on()) trace_.nextStep(ctx.time, ctx.dt);
     int c0 = 0;  // Z_.rightCols(nx_ - c0) spans the current feasible directions
     if (n_eq_ > 0) {
       c0 = eliminateHardEqualities();

@@ -9,7 +9,10 @@
 // side, in the controller's constraint order). Off by default; when on it
 // allocates (it is for measurements, not for the control loop).
 #include <Eigen/SVD>
+#include <cmath>
 #include <cstdio>
+#include <map>
+#include <memory>
 #include <string>
 
 #include "hierarch/spatial/spatial_vector.hpp"
@@ -21,18 +24,31 @@ class HqpLevelTrace {
   HqpLevelTrace() = default;
   HqpLevelTrace(const HqpLevelTrace&) = delete;
   HqpLevelTrace& operator=(const HqpLevelTrace&) = delete;
-  ~HqpLevelTrace() {
-    if (file_) std::fclose(file_);
-  }
 
-  /// Opens (truncates) `path`; false when it cannot be written.
+  /// Opens (truncates) `path`, or shares it with the live traces of other
+  /// instances on the same path (the Controller's blended level switches
+  /// run two: docs/config.md); false when it cannot be written.
   bool open(const std::string& path) {
-    file_ = std::fopen(path.c_str(), "w");
-    if (file_) std::fprintf(file_, "step,level,rows,free,rank,sigma_max,sigma_min_seen,sigma_first_unseen,threshold,seen_damped,refinements,sr_damping,refused,active\n");
-    return file_ != nullptr;
+    auto& files = openFiles();
+    file_ = files[path].lock();
+    if (!file_) {
+      std::FILE* f = std::fopen(path.c_str(), "w");
+      if (!f) return false;
+      std::fprintf(f, "step,level,rows,free,rank,sigma_max,sigma_min_seen,sigma_first_unseen,threshold,seen_damped,refinements,sr_damping,refused,active\n");
+      file_ = std::make_shared<SharedFile>(f);
+      files[path] = file_;
+    }
+    claim();
+    return true;
   }
-  bool on() const { return file_ != nullptr; }
-  void nextStep() { ++step_; }
+  /// The instance configured last writes the file: during a blended switch
+  /// the trace follows the hierarchy switched to.
+  void claim() {
+    if (file_) file_->owner = this;
+  }
+  bool on() const { return file_ && file_->owner == this; }
+  /// The step of the controller's time (1 at t = 0), the same in every instance.
+  void nextStep(double time, double dt) { step_ = std::lround(time / dt) + 1; }
 
   /// Before the elimination: the singular values of A_k Z (m x r) and the threshold.
   void levelRows(const Eigen::Ref<const MatrixX>& AZ, double threshold) {
@@ -46,19 +62,29 @@ class HqpLevelTrace {
     const double smax = sv_.size() ? sv_[0] : 0.0;
     const double smin = rank > 0 && rank <= sv_.size() ? sv_[rank - 1] : 0.0;
     const double sunseen = rank < sv_.size() ? sv_[rank] : 0.0;
-    std::fprintf(file_, "%ld,%d,%d,%d,%d,%.6e,%.6e,%.6e,%.6e,%d,%d,%.6e,%ld,", step_, level, rows, free, rank, smax, smin,
+    std::fprintf(file_->file, "%ld,%d,%d,%d,%d,%.6e,%.6e,%.6e,%.6e,%d,%d,%.6e,%ld,", step_, level, rows, free, rank, smax, smin,
                  sunseen, threshold_, seen_damped ? 1 : 0, refinements, sr_damping, refused);
     const VectorX ax = Ain * x;
     for (int i = 0; i < ax.size(); ++i) {
       const double tol = 1e-7 * (1.0 + Ain.row(i).norm() + std::abs(ax[i]));
-      if (ax[i] >= upper[i] - tol) std::fprintf(file_, "%d+ ", i);
-      if (ax[i] <= lower[i] + tol) std::fprintf(file_, "%d- ", i);
+      if (ax[i] >= upper[i] - tol) std::fprintf(file_->file, "%d+ ", i);
+      if (ax[i] <= lower[i] + tol) std::fprintf(file_->file, "%d- ", i);
     }
-    std::fprintf(file_, "\n");
+    std::fprintf(file_->file, "\n");
   }
 
  private:
-  std::FILE* file_ = nullptr;
+  struct SharedFile {
+    explicit SharedFile(std::FILE* f) : file(f) {}
+    ~SharedFile() { std::fclose(file); }
+    std::FILE* file;
+    const HqpLevelTrace* owner = nullptr;
+  };
+  static std::map<std::string, std::weak_ptr<SharedFile>>& openFiles() {
+    static std::map<std::string, std::weak_ptr<SharedFile>> files;
+    return files;
+  }
+  std::shared_ptr<SharedFile> file_;
   long step_ = 0;
   VectorX sv_;
   double threshold_ = 0.0;

@@ -7,6 +7,8 @@
 // writes one line per level.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <Eigen/SVD>
 #include <cmath>
 #include <cstdio>
@@ -190,6 +192,41 @@ TEST(HqpSingularDamping, TraceWritesOneLinePerLevel) {
   EXPECT_EQ(field(lines[3], 11), 0.0);   // bent 1.2: exact
   EXPECT_EQ(field(lines[1], 1), 0.0);    // level 0
   EXPECT_EQ(field(lines[2], 1), 1.0);    // level 1
+  std::filesystem::remove(path);
+}
+
+// A blended level switch runs a second HQP instance on the same options:
+// the trace follows the instance configured last, one line per level and
+// control step (numbered by the controller's time), never two writers.
+TEST(HqpSingularDamping, TraceFollowsTheHierarchyInForceThroughABlendedSwitch) {
+  const std::string path = (std::filesystem::temp_directory_path() / "hierarch_hqp_trace_blend.csv").string();
+  {
+    auto c = straightArm("trace: " + path);
+    RobotState s = c->initialState();
+    for (int k = 0; k < 3; ++k) c->update(s, 0.001 * k);
+    c->setHierarchy({{"posture"}, {"ee"}}, 0.003, 0.002);
+    for (int k = 3; k < 8; ++k) ASSERT_EQ(c->update(s, 0.001 * k).status, SolveStatus::Optimal);
+  }
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<std::pair<int, int>> step_level;
+  while (std::getline(in, line)) {
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 13) << line;
+    std::stringstream f(line);
+    std::string step, level;
+    std::getline(f, step, ',');
+    std::getline(f, level, ',');
+    step_level.emplace_back(std::stoi(step), std::stoi(level));
+  }
+  // 3 steps x 2 levels, then the posture on top sees every joint: the end
+  // effector's level has no free direction left and writes no line.
+  ASSERT_EQ(step_level.size(), 11u);
+  for (std::size_t i = 0; i < step_level.size(); ++i) {
+    const bool before = i < 6;
+    EXPECT_EQ(step_level[i].first, before ? static_cast<int>(i / 2) + 1 : static_cast<int>(i) - 2);
+    EXPECT_EQ(step_level[i].second, before ? static_cast<int>(i % 2) : 0);
+  }
   std::filesystem::remove(path);
 }
 
