@@ -20,7 +20,10 @@ control_period: 0.001
 # flat on z = 0 at x = 0.02 as in the upright stance.
 initial_state:
   base_pose: [0.0360496, 0, 0.6188280, 0, 0.0324943, 0, 0.9994719]
-  joints: {l_ankle_pitch: -0.065, r_ankle_pitch: -0.065}
+  # Arms off their URDF lower limits (shoulder roll and elbow have lower = 0,
+  # the neutral pose sits on them): with Bullet's end stops on, the CoM
+  # task's arm swing (0.34 to 0.94 rad of shoulder roll) stays clear of them.
+  joints: {l_ankle_pitch: -0.065, r_ankle_pitch: -0.065, l_shoulder_roll: 0.4, r_shoulder_roll: 0.4, l_elbow: 0.3, r_elbow: 0.3}
 
 tasks:
   - name: com
@@ -30,7 +33,7 @@ tasks:
   - name: posture
     type: posture              # target: the initial stance (model joint order)
     target: [0, 0, 0, 0, -0.065, 0,   0, 0, 0, 0, -0.065, 0,   0, 0, 0,
-             0, 0, 0, 0, 0, 0, 0,   0, 0, 0,   0, 0, 0, 0, 0, 0, 0]
+             0, 0.4, 0, 0.3, 0, 0, 0,   0, 0, 0,   0, 0.4, 0, 0.3, 0, 0, 0]
     kp: 20
     kd: 9
 

@@ -8,8 +8,6 @@ name: h3_min_torque_f0
 controller: h3_controller_f0.yaml
 duration: 20
 gravity: true
-# No Bullet end stops (docs/sandbox.md): the tsid controller (no joint limits) pushes the shoulder rolls 0.43 rad below their URDF lower limit 0 (max_position_violation 0.429 without end stops); with end stops the arms hit them and the stance fails (issue 14 notes).
-end_stops: false
 scene:
   - {name: floor, type: plane, normal: [0, 0, 1], offset: 0, friction: 1.0}
 feet:

@@ -11,11 +11,12 @@ cases:
   - {scenario.controller: h3_controller_min_torque.yaml}
   - {scenario.controller: h3_controller_min_torque.yaml, controller.solver.tsid.contacts: {}}
   - {scenario.controller: h3_controller_min_torque_bounded.yaml}
-  # the upright stance: q = 0, base at 0.62 m, zero posture target
-  - {scenario.controller: h3_controller_f0.yaml, controller.initial_state: {base_pose: [0, 0, 0.62, 0, 0, 0, 1]}, controller.tasks.1.target: 0}
-  - {scenario.controller: h3_controller_min_torque.yaml, controller.initial_state: {base_pose: [0, 0, 0.62, 0, 0, 0, 1]}, controller.tasks.1.target: 0}
-  - {scenario.controller: h3_controller_min_torque.yaml, controller.solver.tsid.contacts: {}, controller.initial_state: {base_pose: [0, 0, 0.62, 0, 0, 0, 1]}, controller.tasks.1.target: 0}
-  - {scenario.controller: h3_controller_min_torque_bounded.yaml, controller.initial_state: {base_pose: [0, 0, 0.62, 0, 0, 0, 1]}, controller.tasks.1.target: 0}
+  # the upright stance of the former falls: q = 0 (the arms on their lower
+  # limits), base at 0.62 m, zero posture target, without Bullet's end stops as then
+  - {scenario.controller: h3_controller_f0.yaml, controller.initial_state: {base_pose: [0, 0, 0.62, 0, 0, 0, 1]}, controller.tasks.1.target: 0, scenario.end_stops: false}
+  - {scenario.controller: h3_controller_min_torque.yaml, controller.initial_state: {base_pose: [0, 0, 0.62, 0, 0, 0, 1]}, controller.tasks.1.target: 0, scenario.end_stops: false}
+  - {scenario.controller: h3_controller_min_torque.yaml, controller.solver.tsid.contacts: {}, controller.initial_state: {base_pose: [0, 0, 0.62, 0, 0, 0, 1]}, controller.tasks.1.target: 0, scenario.end_stops: false}
+  - {scenario.controller: h3_controller_min_torque_bounded.yaml, controller.initial_state: {base_pose: [0, 0, 0.62, 0, 0, 0, 1]}, controller.tasks.1.target: 0, scenario.end_stops: false}
 metrics:
   - fell
   - failed_steps

@@ -57,9 +57,11 @@ TEST(BalanceH2a, StandsTracksTheCoMAndKeepsTheFeet) {
 // and the unloaded foot's CoP reached its heel; the controllers now stand with a
 // 0.065 rad ankle lean (CoM above the sole centres), and the unconstrained
 // min-torque optimum, which leaves the unloaded sole from a CoM 3.7 cm to the
-// side on, has the sole rectangles as bounds (docs/results.md, H3). Measured
-// over 20 s: mean |tau| 10.18 (f0), 7.19, 7.20 N m; max |M_x| 0.16, 4.77,
-// 4.00 N m; CoM rms error 3.4e-4 m in all three; slip <= 2.2 mm.
+// side on, has the sole rectangles as bounds (docs/results.md, H3). The arms
+// stand off their URDF lower limits and Bullet's end stops are on. Measured
+// over 20 s: mean |tau| 11.08 (f0), 8.02, 8.02 N m; max |M_x| 0.16, 5.07,
+// 4.00 N m; CoM rms error 3.4e-4 m in all three; slip <= 2.7 mm; over the
+// 5.5 s here: 11.11, 7.91, 7.93 N m.
 TEST(BalanceH3, MinTorqueLowersTheTorqueAndHoldsTheMomentBound) {
   const double T = 5.5;
   const RunResult f0 = run("h3_min_torque_f0", T);
