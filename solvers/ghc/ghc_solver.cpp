@@ -66,6 +66,7 @@
 #include "strict_cascade.hpp"
 #include "strict_stages.hpp"
 #include "task_priorities.hpp"
+#include "../torque_defining_rows.hpp"
 #include "hierarch/problem/hierarchy_solver.hpp"
 #include "hierarch/qp/least_squares_term.hpp"
 #include "hierarch/registry/plugin_api.hpp"
@@ -130,10 +131,7 @@ class GhcSolver final : public HierarchySolver {
     C_in_ = Eigen::MatrixXd::Zero(n_in_, nx_);
     Cr_eq_ = Eigen::MatrixXd::Zero(reduced_eq, nv_ + nw_);
     Cr_in_ = Eigen::MatrixXd::Zero(n_in_, nv_ + nw_);
-    T_ = Eigen::MatrixXd::Zero(na_, nv_ + nw_);
-    t0_ = Eigen::VectorXd::Zero(na_);
-    torque_row_.assign(na_, -1);
-    defines_torque_.assign(n_eq_, 0);
+    torque_rows_.reserve(n_eq_, nv_, na_, nw_);
     const int wr = std::max(max_wrench_rows_, 1);
     W_x_ = Eigen::MatrixXd::Zero(wr, nx_);
     W_r_ = Eigen::MatrixXd::Zero(wr, nv_ + nw_);
@@ -185,7 +183,7 @@ class GhcSolver final : public HierarchySolver {
       eq += ne;
       in += ni;
     }
-    const bool eliminate = findTorqueRows();
+    const bool eliminate = torque_rows_.find(C_eq_, full_.b_eq);
     QpProblem& problem = eliminate ? reduced_ : full_;
     const int rest = eliminate ? nw_ : na_ + nw_;  // columns after the qdd' blocks
 
@@ -255,9 +253,9 @@ class GhcSolver final : public HierarchySolver {
     if (eliminate) {
       out.x.tail(nw_) = z.segment(nu, nw_);
       auto tau = out.x.segment(nv_, na_);
-      tau = t0_;
-      tau.noalias() += T_.leftCols(nv_) * qdd;
-      tau.noalias() += T_.rightCols(nw_) * out.x.tail(nw_);
+      tau = torque_rows_.t0();
+      tau.noalias() += torque_rows_.T().leftCols(nv_) * qdd;
+      tau.noalias() += torque_rows_.T().rightCols(nw_) * out.x.tail(nw_);
     } else {
       out.x.tail(na_ + nw_) = z.segment(nu, na_ + nw_);
     }
@@ -381,34 +379,6 @@ class GhcSolver final : public HierarchySolver {
     }
   }
 
-  // Finds, for every actuated torque tau_a, an equality row in which tau_a is
-  // the only torque with a non-zero coefficient (the first such row), and
-  // fills tau = t0 + T [qdd; w] from them. False when some tau_a has none.
-  bool findTorqueRows() {
-    std::fill(torque_row_.begin(), torque_row_.end(), -1);
-    std::fill(defines_torque_.begin(), defines_torque_.end(), 0);
-    if (n_eq_ - na_ < 0) return false;
-    int found = 0;
-    for (int r = 0; r < n_eq_ && found < na_; ++r) {
-      int column = -1, count = 0;
-      for (int a = 0; a < na_; ++a)
-        if (C_eq_(r, nv_ + a) != 0.0) column = a, ++count;
-      if (count != 1 || torque_row_[column] >= 0) continue;
-      torque_row_[column] = r;
-      defines_torque_[r] = 1;
-      ++found;
-    }
-    if (found != na_) return false;
-    for (int a = 0; a < na_; ++a) {
-      const int r = torque_row_[a];
-      const double c = C_eq_(r, nv_ + a);
-      T_.row(a).head(nv_) = -C_eq_.row(r).head(nv_) / c;
-      T_.row(a).tail(nw_) = -C_eq_.row(r).tail(nw_) / c;
-      t0_[a] = full_.b_eq[r] / c;
-    }
-    return true;
-  }
-
   // One row a_q qdd + a_tau tau + a_w w over x -> (a_q, a_w) + a_tau T over
   // [qdd | w], and the constant a_tau t0 it moves to the right-hand side.
   double substituteRow(const Eigen::MatrixXd& C, int row, Eigen::MatrixXd& out, int out_row) const {
@@ -416,14 +386,14 @@ class GhcSolver final : public HierarchySolver {
     out.row(out_row).tail(nw_) = C.row(row).tail(nw_);
     const auto a_tau = C.row(row).segment(nv_, na_);
     if (a_tau.isZero(0.0)) return 0.0;
-    out.row(out_row).noalias() += a_tau * T_;
-    return a_tau.dot(t0_);
+    out.row(out_row).noalias() += a_tau * torque_rows_.T();
+    return a_tau.dot(torque_rows_.t0());
   }
 
   void substituteTorques() {
     int k = 0;
     for (int r = 0; r < n_eq_; ++r) {
-      if (defines_torque_[r]) continue;
+      if (torque_rows_.defines(r)) continue;
       reduced_.b_eq[k] = full_.b_eq[r] - substituteRow(C_eq_, r, Cr_eq_, k);
       ++k;
     }
@@ -508,10 +478,7 @@ class GhcSolver final : public HierarchySolver {
   std::vector<int> rep_, group_size_;
   Eigen::MatrixXd J_, C_eq_, C_in_;      // rows over x = [qdd | tau | w]
   Eigen::MatrixXd Cr_eq_, Cr_in_;        // the same with tau substituted, over [qdd | w]
-  Eigen::MatrixXd T_;                    // tau = t0 + T [qdd; w]
-  Eigen::VectorXd t0_;
-  std::vector<int> torque_row_;          // actuated joint -> equality row defining it
-  std::vector<char> defines_torque_;     // equality row -> defines a torque
+  solvers::TorqueDefiningRows torque_rows_;  // tau = t0 + T [qdd; w]
   Eigen::MatrixXd W_x_, W_r_, W_z_;      // one wrench task's rows over x, [qdd | w], z
   struct WrittenSpan {
     QpProblem* problem;

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "../row_space_elimination.hpp"
+#include "../torque_defining_rows.hpp"
 
 namespace hierarch::solvers {
 
@@ -33,8 +34,6 @@ class TorqueEliminatedNullSpace {
   void reserve(int nv, int na, int nw, int max_rows) {
     nv_ = nv, na_ = na, nw_ = nw, ny_ = nv + nw;
     const int rows = std::max(max_rows, 1);
-    T_ = MatrixX::Zero(na, ny_);
-    t0_ = VectorX::Zero(na);
     Cr_ = MatrixX::Zero(rows, ny_);
     dr_ = VectorX::Zero(rows);
     Zy_ = MatrixX::Identity(ny_, ny_);
@@ -44,8 +43,7 @@ class TorqueEliminatedNullSpace {
     coords_ = VectorX::Zero(ny_ + na);
     order_.assign(rows, 0);
     work_ = VectorX::Zero(std::max(ny_, rows) + 1 + rows);  // eliminateRowSpace's row norms last
-    torque_row_.assign(na, -1);
-    defines_torque_.assign(rows, 0);
+    torque_rows_.reserve(rows, nv, na, nw);
   }
 
   /// C x = d (C: rows over x = [qdd | tau | w]). Writes the minimum-norm
@@ -56,7 +54,7 @@ class TorqueEliminatedNullSpace {
   /// caller then eliminates C directly. `tol`: the rank threshold of C's rows.
   int eliminate(const Eigen::Ref<const MatrixX>& C, const Eigen::Ref<const VectorX>& d, double tol, MatrixX& Z,
                 VectorX& x) {
-    if (!findTorqueRows(C)) return -1;
+    if (!torque_rows_.find(C, d)) return -1;
     const int m = reduceRows(C, d);
     Zy_.setIdentity();
     yp_.setZero();
@@ -75,46 +73,18 @@ class TorqueEliminatedNullSpace {
   }
 
  private:
-  // For every torque, the first equality row in which it is the only torque;
-  // tau = t0 + T y from those rows. False when some torque has none.
-  bool findTorqueRows(const Eigen::Ref<const MatrixX>& C) {
-    const int rows = static_cast<int>(C.rows());
-    if (rows > static_cast<int>(defines_torque_.size()) || rows < na_) return false;
-    std::fill(torque_row_.begin(), torque_row_.end(), -1);
-    std::fill(defines_torque_.begin(), defines_torque_.end(), 0);
-    int found = 0;
-    for (int r = 0; r < rows && found < na_; ++r) {
-      int column = -1, count = 0;
-      for (int a = 0; a < na_; ++a)
-        if (C(r, nv_ + a) != 0.0) column = a, ++count;
-      if (count != 1 || torque_row_[column] >= 0) continue;
-      torque_row_[column] = r;
-      defines_torque_[r] = 1;
-      ++found;
-    }
-    if (found != na_) return false;
-    for (int a = 0; a < na_; ++a) {
-      const int r = torque_row_[a];
-      const double c = C(r, nv_ + a);
-      T_.row(a).head(nv_) = -C.row(r).head(nv_) / c;
-      T_.row(a).tail(nw_) = -C.row(r).tail(nw_) / c;
-    }
-    return T_.allFinite();
-  }
-
-  // The rows that define no torque, over y with tau substituted; t0 from d.
+  // The rows that define no torque, over y with tau substituted.
   int reduceRows(const Eigen::Ref<const MatrixX>& C, const Eigen::Ref<const VectorX>& d) {
-    for (int a = 0; a < na_; ++a) t0_[a] = d[torque_row_[a]] / C(torque_row_[a], nv_ + a);
     int m = 0;
     for (int r = 0; r < static_cast<int>(C.rows()); ++r) {
-      if (defines_torque_[r]) continue;
+      if (torque_rows_.defines(r)) continue;
       Cr_.row(m).head(nv_) = C.row(r).head(nv_);
       Cr_.row(m).tail(nw_) = C.row(r).tail(nw_);
       dr_[m] = d[r];
       const auto a_tau = C.row(r).segment(nv_, na_);
       if (!a_tau.isZero(0.0)) {
-        Cr_.row(m).noalias() += a_tau * T_;
-        dr_[m] -= a_tau.dot(t0_);
+        Cr_.row(m).noalias() += a_tau * torque_rows_.T();
+        dr_[m] -= a_tau.dot(torque_rows_.t0());
       }
       ++m;
     }
@@ -127,7 +97,7 @@ class TorqueEliminatedNullSpace {
     if (k == 0) return true;
     const auto N = Zy_.rightCols(k);
     auto TN = TN_.leftCols(k);
-    TN.noalias() = T_ * N;
+    TN.noalias() = torque_rows_.T() * N;
     Eigen::Ref<MatrixX> gram = G_.topLeftCorner(k, k);
     gram.setIdentity();
     gram.noalias() += TN.transpose() * TN;
@@ -144,8 +114,8 @@ class TorqueEliminatedNullSpace {
   // x = E y_p + e, projected off span(Z.rightCols(k)): the minimum-norm solution.
   void particularSolution(int k, const MatrixX& Z, VectorX& x) {
     x.head(nv_) = yp_.head(nv_);
-    x.segment(nv_, na_) = t0_;
-    x.segment(nv_, na_).noalias() += T_ * yp_;
+    x.segment(nv_, na_) = torque_rows_.t0();
+    x.segment(nv_, na_).noalias() += torque_rows_.T() * yp_;
     x.tail(nw_) = yp_.tail(nw_);
     if (k == 0) return;
     auto c = coords_.head(k);
@@ -154,10 +124,10 @@ class TorqueEliminatedNullSpace {
   }
 
   int nv_ = 0, na_ = 0, nw_ = 0, ny_ = 0;
-  MatrixX T_, Cr_, Zy_, TN_, G_;
-  VectorX t0_, dr_, yp_, coords_, work_;
-  std::vector<int> order_, torque_row_;
-  std::vector<char> defines_torque_;
+  TorqueDefiningRows torque_rows_;
+  MatrixX Cr_, Zy_, TN_, G_;
+  VectorX dr_, yp_, coords_, work_;
+  std::vector<int> order_;
 };
 
 }  // namespace hierarch::solvers
