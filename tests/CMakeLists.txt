@@ -193,6 +193,7 @@ add_dependencies(hqp_torque_elimination_test hierarch_plugin_tasks hierarch_plug
 # HQP's singularity-robust damping: the filter and the solver near a singularity.
 hierarch_test(hqp_singular_damping_test solvers/hqp_singular_damping_test.cpp)
 add_dependencies(hqp_singular_damping_test hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_hqp)
+hierarch_allocation_test(single_entry_rows_test solvers/single_entry_rows_test.cpp)
 hierarch_allocation_test(solver_no_allocation_test solvers/solver_no_allocation_test.cpp)
 target_compile_definitions(solver_no_allocation_test PRIVATE HIERARCH_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/sandbox/configs")
 add_dependencies(solver_no_allocation_test hierarch_plugin_tasks hierarch_plugin_constraints

@@ -38,6 +38,7 @@
 
 #include "../max_abs_entry.hpp"
 #include "../row_space_elimination.hpp"
+#include "../single_entry_rows.hpp"
 #include "level_trace.hpp"
 #include "singular_value_filter.hpp"
 #include "torque_eliminated_null_space.hpp"
@@ -100,6 +101,8 @@ class HqpSolver final : public HierarchySolver {
     lower_ = VectorX::Zero(n_in_);
     upper_ = VectorX::Zero(n_in_);
     ain_x_ = VectorX::Zero(n_in_);
+    ain_norm_ = VectorX::Zero(n_in_);
+    ain_rows_.reserve(n_in_, nx_, nx_);
     Z_ = MatrixX::Identity(nx_, nx_);
     x_ = VectorX::Zero(nx_);
     torques_.reserve(nv_, na_, nw_, n_eq_);
@@ -126,6 +129,7 @@ class HqpSolver final : public HierarchySolver {
     b_ = VectorX::Zero(max_rows);
     res_ = VectorX::Zero(max_rows);
     AZ_ = MatrixX::Zero(max_rows, nx_);
+    level_rows_.reserve(max_rows, nx_, nx_);
     perm_.assign(max_rows, 0);
     work_ = VectorX::Zero(std::max(nx_, max_rows) + 1 + max_rows);  // eliminateRowSpace's row norms last
     configured_ = !levels_.empty();
@@ -150,6 +154,7 @@ class HqpSolver final : public HierarchySolver {
       upper_.segment(in, ni) = c->upperBound();
       eq += ne, in += ni;
     }
+    analyseInequalityRows();
     Z_.setIdentity();
     x_.setZero();
     if (trace_.on()) trace_.nextStep();
@@ -178,8 +183,9 @@ class HqpSolver final : public HierarchySolver {
       // The objective |L z_R + res|^2 is then left unregularised, so a level's
       // optimum is exact; w_r |x|^2 acts only along directions this level does
       // not see, keeping the QP strictly convex without biasing the task.
-      AZ_.topLeftCorner(m, r).noalias() = A_.topRows(m) * Z_.rightCols(r);
-      res_.head(m).noalias() = A_.topRows(m) * x_;
+      level_rows_.analyse(A_.topRows(m));
+      level_rows_.multiply(A_.topRows(m), Z_.rightCols(r), AZ_.topLeftCorner(m, r));
+      level_rows_.multiply(A_.topRows(m), x_, res_.head(m));
       res_.head(m) -= b_.head(m);
       const double scale = std::max(1.0, solvers::maxAbsEntry(A_.topRows(m)));
       if (trace_.on()) trace_.levelRows(AZ_.topLeftCorner(m, r), rank_tolerance_ * scale);
@@ -335,8 +341,8 @@ class HqpSolver final : public HierarchySolver {
     auto Zr = Z_.rightCols(r);
     if (n_in_ > 0) {
       p.A.rightCols(n - r).setZero();
-      p.A.leftCols(r).noalias() = Ain_ * Zr;
-      ain_x_.noalias() = Ain_ * x_;
+      ain_rows_.multiply(Ain_, Zr, p.A.leftCols(r));
+      ain_rows_.multiply(Ain_, x_, ain_x_);
       p.l = lower_ - ain_x_;
       p.u = upper_ - ain_x_;
       // A higher level's optimum satisfies its active bounds only to the QP's
@@ -344,11 +350,19 @@ class HqpSolver final : public HierarchySolver {
       // infeasible (the violated row may have no component in the remaining
       // directions, and the level would be reported infeasible).
       for (int i = 0; i < n_in_; ++i) {
-        const double tol = 1e-7 * (1.0 + Ain_.row(i).norm() + std::abs(ain_x_[i]));
+        const double tol = 1e-7 * (1.0 + ain_norm_[i] + std::abs(ain_x_[i]));
         if (p.l[i] > 0.0 && p.l[i] <= tol) p.l[i] = 0.0;
         if (p.u[i] < 0.0 && p.u[i] >= -tol) p.u[i] = 0.0;
       }
     }
+  }
+
+  /// The inequality rows' structure and norms, the same for every level of a
+  /// solve: the bounds on one variable (torque and velocity limits) make their
+  /// rows of A_in Z copies of rows of Z (single_entry_rows.hpp).
+  void analyseInequalityRows() {
+    ain_rows_.analyse(Ain_);
+    for (int i = 0; i < n_in_; ++i) ain_norm_[i] = ain_rows_.rowNorm(Ain_, i);
   }
 
   /// Reports the status of a level's QP and moves x by Z z (false: out failed).
@@ -454,7 +468,8 @@ class HqpSolver final : public HierarchySolver {
   bool configured_ = false;
   std::vector<LevelRows> levels_;
   MatrixX C_, Ain_, Z_, A_, AZ_;
-  VectorX d_, lower_, upper_, ain_x_, x_, b_, res_, work_;
+  VectorX d_, lower_, upper_, ain_x_, ain_norm_, x_, b_, res_, work_;
+  solvers::SingleEntryRows ain_rows_, level_rows_;  // the structure of A_in's rows (per solve) and of a level's
   std::vector<int> perm_;
 };
 

@@ -51,6 +51,7 @@
 
 #include "../max_abs_entry.hpp"
 #include "../row_space_elimination.hpp"
+#include "../single_entry_rows.hpp"
 #include "hierarch/model/centroidal.hpp"
 #include "hierarch/config/config_error.hpp"
 #include "hierarch/problem/hierarchy_solver.hpp"
@@ -120,6 +121,8 @@ class TsidSolver final : public HierarchySolver {
     by_ = VectorX::Zero(max_rows);
     B_ = MatrixX::Zero(max_rows, ny_);
     c_ = VectorX::Zero(max_rows);
+    ay_ = VectorX::Zero(max_rows);
+    stage_rows_.reserve(max_rows, ny_, ny_);
     Z_ = MatrixX::Identity(ny_, ny_);
     y_ = VectorX::Zero(ny_);
     order_.assign(max_rows, 0);
@@ -258,12 +261,12 @@ class TsidSolver final : public HierarchySolver {
     if (identity) {
       B_.topLeftCorner(m, r) = Ay_.topRows(m);
     } else {
-      if (m <= kFewRows) {  // a matrix-vector product per row: cheaper than a blocked product here
-        for (int i = 0; i < m; ++i) B_.row(i).head(r).noalias() = Ay_.row(i) * Zr;
-      } else {
-        B_.topLeftCorner(m, r).noalias() = Ay_.topRows(m) * Zr;
-      }
-      c_.head(m).noalias() -= Ay_.topRows(m) * y_;
+      // A Z and A y: copies of rows of Z and entries of y for the rows on one
+      // variable (a posture's), products for the others.
+      stage_rows_.analyse(Ay_.topRows(m));
+      stage_rows_.multiply(Ay_.topRows(m), Zr, B_.topLeftCorner(m, r));
+      stage_rows_.multiply(Ay_.topRows(m), y_, ay_.head(m));
+      c_.head(m) -= ay_.head(m);
     }
     const double scale = std::max(1.0, solvers::maxAbsEntry(B_.topLeftCorner(m, r)));
     const int rank = solvers::factorRowSpace(B_.block(0, 0, m, r), rank_tolerance_ * scale, order_, reflectors_, scratch_);
@@ -281,9 +284,6 @@ class TsidSolver final : public HierarchySolver {
     return c0 + rank;
   }
 
-  // Stages of at most this many rows get A Z row by row (faster than the blocked product, measured on
-  // TSID/humanoid32/4's 3-row Cartesian stages).
-  static constexpr int kFewRows = 6;
   enum class Distribution { None, Momentum, MinTorque };
 
   // The recursion has no inequalities: every constraint's inequality rows
@@ -585,7 +585,8 @@ class TsidSolver final : public HierarchySolver {
   bool configured_ = false;
   std::vector<std::vector<int>> stages_;
   MatrixX T_, Ay_, B_, Z_;
-  VectorX t_, by_, c_, y_, scratch_;
+  VectorX t_, by_, c_, ay_, y_, scratch_;
+  solvers::SingleEntryRows stage_rows_;  // the structure of the current stage's rows (step())
   std::vector<int> order_;
   solvers::RowSpaceReflectors reflectors_;  // of the current stage (step())
   VectorX coordinates_;

@@ -1,0 +1,102 @@
+#pragma once
+// Rows that touch a single variable: a simple bound on one torque or one
+// acceleration (torque and joint-velocity limits), a selection (a posture
+// task's rows over the joints). For such a row a = a_j e_j^T, the product
+// a Z is a_j Z.row(j): a scaled row copy, not a product. SingleEntryRows
+// classifies the rows of a block once (analyse()), then forms A Z and A x
+// with a copy for each single-entry row and products for the others: row by
+// row when they are few, else one product of the rows gathered together.
+//
+// The single-entry rows' results are bitwise those of the full product (one
+// nonzero term, the others exact zeros); the other rows' to rounding (the
+// order of their sums may differ). Allocation-free after reserve().
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "hierarch/spatial/spatial_vector.hpp"
+
+namespace hierarch::solvers {
+
+class SingleEntryRows {
+ public:
+  /// Blocks of up to max_rows rows over up to max_cols variables, products
+  /// with up to max_directions columns.
+  void reserve(int max_rows, int max_cols, int max_directions) {
+    column_.assign(std::max(max_rows, 1), 0);
+    value_ = VectorX::Zero(std::max(max_rows, 1));
+    dense_.reserve(std::max(max_rows, 1));
+    gathered_ = MatrixX::Zero(std::max(max_rows, 1), std::max(max_cols, 1));
+    product_ = MatrixX::Zero(std::max(max_rows, 1), std::max(max_directions, 1));
+  }
+
+  /// Classifies the rows of A (m x n, m and n within reserve()).
+  void analyse(const Eigen::Ref<const MatrixX>& A) {
+    rows_ = static_cast<int>(A.rows());
+    dense_.clear();
+    for (int i = 0; i < rows_; ++i) {
+      column_[i] = kZeroRow;
+      value_[i] = 0.0;
+    }
+    for (int j = 0; j < A.cols(); ++j)
+      for (int i = 0; i < rows_; ++i) {
+        if (A(i, j) == 0.0 || column_[i] == kDense) continue;
+        column_[i] = column_[i] == kZeroRow ? j : kDense;
+        value_[i] = A(i, j);
+      }
+    for (int i = 0; i < rows_; ++i)
+      if (column_[i] == kDense) dense_.push_back(i);  // within the reserved capacity
+  }
+
+  int numRows() const { return rows_; }
+  int numDense() const { return static_cast<int>(dense_.size()); }
+
+  /// out = A Z (A: the analysed rows, m x n; Z: n x r; out: m x r).
+  void multiply(const Eigen::Ref<const MatrixX>& A, const Eigen::Ref<const MatrixX>& Z, Eigen::Ref<MatrixX> out) {
+    const int r = static_cast<int>(Z.cols()), d = numDense();
+    if (d == rows_ && d > kFewRows) {
+      out.noalias() = A * Z;
+      return;
+    }
+    for (int i = 0; i < rows_; ++i) {
+      if (column_[i] >= 0) out.row(i) = value_[i] * Z.row(column_[i]);
+      else if (column_[i] == kZeroRow) out.row(i).setZero();
+    }
+    if (d == 0) return;
+    if (d <= kFewRows) {  // a matrix-vector product per row: cheaper than a blocked product here
+      for (const int i : dense_) out.row(i).noalias() = A.row(i) * Z;
+      return;
+    }
+    auto G = gathered_.topLeftCorner(d, A.cols());
+    for (int k = 0; k < d; ++k) G.row(k) = A.row(dense_[k]);
+    auto P = product_.topLeftCorner(d, r);
+    P.noalias() = G * Z;
+    for (int k = 0; k < d; ++k) out.row(dense_[k]) = P.row(k);
+  }
+
+  /// out = A x (A: the analysed rows; x: n entries; out: m entries).
+  void multiply(const Eigen::Ref<const MatrixX>& A, const Eigen::Ref<const VectorX>& x, Eigen::Ref<VectorX> out) const {
+    for (int i = 0; i < rows_; ++i) {
+      if (column_[i] >= 0) out[i] = value_[i] * x[column_[i]];
+      else if (column_[i] == kZeroRow) out[i] = 0.0;
+    }
+    for (const int i : dense_) out[i] = A.row(i).dot(x);
+  }
+
+  /// The Euclidean norm of row i of the analysed A (|a_j| for a single-entry row).
+  double rowNorm(const Eigen::Ref<const MatrixX>& A, int i) const {
+    return column_[i] == kDense ? A.row(i).norm() : std::abs(value_[i]);
+  }
+
+ private:
+  static constexpr int kDense = -1, kZeroRow = -2;
+  // Rows up to this many are multiplied one by one (measured on tsid's 3-row Cartesian stages).
+  static constexpr int kFewRows = 6;
+  int rows_ = 0;
+  std::vector<int> column_;  // the single nonzero's column, kDense or kZeroRow
+  VectorX value_;            // the single nonzero
+  std::vector<int> dense_;   // rows with more than one nonzero
+  MatrixX gathered_, product_;
+};
+
+}  // namespace hierarch::solvers
