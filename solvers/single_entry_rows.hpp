@@ -25,6 +25,8 @@ class SingleEntryRows {
   void reserve(int max_rows, int max_cols, int max_directions) {
     column_.assign(std::max(max_rows, 1), 0);
     value_ = VectorX::Zero(std::max(max_rows, 1));
+    single_.reserve(std::max(max_rows, 1));
+    zero_.reserve(std::max(max_rows, 1));
     dense_.reserve(std::max(max_rows, 1));
     gathered_ = MatrixX::Zero(std::max(max_rows, 1), std::max(max_cols, 1));
     product_ = MatrixX::Zero(std::max(max_rows, 1), std::max(max_directions, 1));
@@ -33,19 +35,19 @@ class SingleEntryRows {
   /// Classifies the rows of A (m x n, m and n within reserve()).
   void analyse(const Eigen::Ref<const MatrixX>& A) {
     rows_ = static_cast<int>(A.rows());
-    dense_.clear();
-    for (int i = 0; i < rows_; ++i) {
-      column_[i] = kZeroRow;
-      value_[i] = 0.0;
-    }
+    for (int i = 0; i < rows_; ++i) column_[i] = kZeroRow;
     for (int j = 0; j < A.cols(); ++j)
       for (int i = 0; i < rows_; ++i) {
         if (A(i, j) == 0.0 || column_[i] == kDense) continue;
         column_[i] = column_[i] == kZeroRow ? j : kDense;
         value_[i] = A(i, j);
       }
-    for (int i = 0; i < rows_; ++i)
-      if (column_[i] == kDense) dense_.push_back(i);  // within the reserved capacity
+    single_.clear(), zero_.clear(), dense_.clear();  // all within the reserved capacity
+    for (int i = 0; i < rows_; ++i) {
+      if (column_[i] >= 0) single_.push_back(i);
+      else if (column_[i] == kZeroRow) zero_.push_back(i);
+      else dense_.push_back(i);
+    }
   }
 
   int numRows() const { return rows_; }
@@ -58,9 +60,11 @@ class SingleEntryRows {
       out.noalias() = A * Z;
       return;
     }
-    for (int i = 0; i < rows_; ++i) {
-      if (column_[i] >= 0) out.row(i) = value_[i] * Z.row(column_[i]);
-      else if (column_[i] == kZeroRow) out.row(i).setZero();
+    for (int k = 0; k < r; ++k) {  // column by column: Z and out are column-major
+      const double* z = Z.col(k).data();
+      double* o = out.col(k).data();
+      for (const int i : single_) o[i] = value_[i] * z[column_[i]];
+      for (const int i : zero_) o[i] = 0.0;
     }
     if (d == 0) return;
     if (d <= kFewRows) {  // a matrix-vector product per row: cheaper than a blocked product here
@@ -76,15 +80,14 @@ class SingleEntryRows {
 
   /// out = A x (A: the analysed rows; x: n entries; out: m entries).
   void multiply(const Eigen::Ref<const MatrixX>& A, const Eigen::Ref<const VectorX>& x, Eigen::Ref<VectorX> out) const {
-    for (int i = 0; i < rows_; ++i) {
-      if (column_[i] >= 0) out[i] = value_[i] * x[column_[i]];
-      else if (column_[i] == kZeroRow) out[i] = 0.0;
-    }
+    for (const int i : single_) out[i] = value_[i] * x[column_[i]];
+    for (const int i : zero_) out[i] = 0.0;
     for (const int i : dense_) out[i] = A.row(i).dot(x);
   }
 
   /// The Euclidean norm of row i of the analysed A (|a_j| for a single-entry row).
   double rowNorm(const Eigen::Ref<const MatrixX>& A, int i) const {
+    if (column_[i] == kZeroRow) return 0.0;
     return column_[i] == kDense ? A.row(i).norm() : std::abs(value_[i]);
   }
 
@@ -94,8 +97,8 @@ class SingleEntryRows {
   static constexpr int kFewRows = 6;
   int rows_ = 0;
   std::vector<int> column_;  // the single nonzero's column, kDense or kZeroRow
-  VectorX value_;            // the single nonzero
-  std::vector<int> dense_;   // rows with more than one nonzero
+  VectorX value_;            // the single nonzero (stale for the other rows)
+  std::vector<int> single_, zero_, dense_;  // rows with one nonzero, none, more
   MatrixX gathered_, product_;
 };
 
