@@ -29,7 +29,7 @@ bool ActiveSetQp::canHotstart() const {
 // True when the solve ended Optimal from the kept state; false: solve cold.
 bool ActiveSetQp::solveHot(QpResult& result, QpStatus& status) {
   iterations_ = 0;
-  if (kept_copy_ && matricesMatchKept()) {
+  if (same_matrices_) {
     ++counts_.hot;
     changed_streak_ = 0;
     if (++hot_since_rebuild_ >= active_set::kRebuildPeriod) {
@@ -55,21 +55,28 @@ bool ActiveSetQp::solveHot(QpResult& result, QpStatus& status) {
 // Bitwise: the kept factors are those of these very matrices. (A relative
 // tolerance would need the factors of nearby matrices to be corrected, by
 // iterative refinement at every step; a changed H or A is refactorised.)
-bool ActiveSetQp::matricesMatchKept() const {
+// Called by solve() before anything is set (the kept sizes are checked first);
+// matrices that match passed validateQpProblem() when they were kept.
+bool ActiveSetQp::matchesKeptMatrices(const QpProblem& p) const {
+  if (!(warm_start && kept_ && kept_copy_)) return false;
+  const Eigen::Index n = kept_n_;
+  if (p.g.size() != n || p.H.rows() != n || p.H.cols() != n || p.b_eq.size() != kept_eq_ || p.A_eq.rows() != kept_eq_ ||
+      (kept_eq_ > 0 && p.A_eq.cols() != n) || p.l.size() != kept_in_ || p.A.rows() != kept_in_ ||
+      (kept_in_ > 0 && p.A.cols() != n))
+    return false;
   const auto same = [](const double* a, const double* b, int count) {
     return count == 0 || std::memcmp(a, b, sizeof(double) * static_cast<std::size_t>(count)) == 0;
   };
-  const QpProblem& p = *p_;
-  for (int j = 0; j < n_; ++j)
+  for (int j = 0; j < n; ++j)
     if (!same(p.H.col(j).data(), H_kept_.col(j).data(), j + 1)) return false;
-  for (int j = 0; j < n_ && n_eq_ > 0; ++j)
-    if (!same(p.A_eq.col(j).data(), A_eq_kept_.col(j).data(), n_eq_)) return false;
-  for (int j = 0; j < n_ && n_in_ > 0; ++j)
-    if (!same(p.A.col(j).data(), A_kept_.col(j).data(), n_in_)) return false;
+  for (int j = 0; j < n && kept_eq_ > 0; ++j)
+    if (!same(p.A_eq.col(j).data(), A_eq_kept_.col(j).data(), kept_eq_)) return false;
+  for (int j = 0; j < n && kept_in_ > 0; ++j)
+    if (!same(p.A.col(j).data(), A_kept_.col(j).data(), kept_in_)) return false;
   return true;
 }
 
-// Copies what matricesMatchKept() compares (H's upper triangle, A_eq, A).
+// Copies what matchesKeptMatrices() compares (H's upper triangle, A_eq, A).
 void ActiveSetQp::keepMatrices() {
   kept_copy_ = true;
   const QpProblem& p = *p_;

@@ -491,7 +491,9 @@ void ActiveSetQp::computeNorms() {
 QpStatus ActiveSetQp::solve(const QpProblem& problem, QpResult& result) {
   result.iterations = 0;
   result.objective = 0.0;
-  if (!validateQpProblem(problem, result)) {
+  // Matrices bitwise equal to the kept (validated) copies: only the vectors are checked.
+  same_matrices_ = matchesKeptMatrices(problem);
+  if (!(same_matrices_ ? validateQpVectors(problem, result) : validateQpProblem(problem, result))) {
     kept_ = false;
     return result.status;
   }

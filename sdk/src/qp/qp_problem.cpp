@@ -92,12 +92,14 @@ bool isSymmetric(const Eigen::MatrixXd& H, double tolerance, Eigen::Index& bad_i
 
 }  // namespace
 
-bool validateQpProblem(const QpProblem& p, QpResult& result) {
+namespace {
+
+// The sizes (validateQpProblem()'s first checks).
+bool validShapes(const QpProblem& p, QpResult& result) {
   const Eigen::Index n = p.g.size();
   const Eigen::Index n_eq = p.b_eq.size();
   const Eigen::Index n_in = p.l.size();
   const auto invalid = [&](const std::string& what) { return fail(result, n, QpStatus::InvalidInput, what); };
-
   if (p.H.rows() != n || p.H.cols() != n)
     return invalid("H is " + dims(p.H.rows(), p.H.cols()) + ", expected " + dims(n, n) + " (n = size of g)");
   if (p.A_eq.rows() != n_eq || (p.A_eq.cols() != n && n_eq > 0))
@@ -110,7 +112,44 @@ bool validateQpProblem(const QpProblem& p, QpResult& result) {
   if (has_bounds && (p.lb.size() != n || p.ub.size() != n))
     return invalid("lb and ub have " + std::to_string(p.lb.size()) + " and " + std::to_string(p.ub.size()) +
                    " entries, expected " + std::to_string(n) + " (or both empty)");
+  return true;
+}
 
+// No l = +inf or u = -inf, no crossed bounds (validateQpProblem()'s last checks).
+bool validSides(const QpProblem& p, QpResult& result) {
+  const Eigen::Index n = p.g.size();
+  const Eigen::Index n_in = p.l.size();
+  const auto invalid = [&](const std::string& what) { return fail(result, n, QpStatus::InvalidInput, what); };
+  const double inf = std::numeric_limits<double>::infinity();
+  for (Eigen::Index i = 0; i < n_in; ++i) {
+    if (p.l(i) == inf || p.u(i) == -inf)
+      return invalid("row " + std::to_string(i) + " has l = +inf or u = -inf");
+    if (p.l(i) > p.u(i))
+      return fail(result, n, QpStatus::Infeasible,
+                  "row " + std::to_string(i) + " has l > u (" + std::to_string(p.l(i)) + " > " +
+                      std::to_string(p.u(i)) + ")");
+  }
+  if (p.lb.size() != 0) {
+    for (Eigen::Index j = 0; j < n; ++j) {
+      if (p.lb(j) == inf || p.ub(j) == -inf)
+        return invalid("variable " + std::to_string(j) + " has lb = +inf or ub = -inf");
+      if (p.lb(j) > p.ub(j))
+        return fail(result, n, QpStatus::Infeasible,
+                    "variable " + std::to_string(j) + " has lb > ub (" + std::to_string(p.lb(j)) + " > " +
+                        std::to_string(p.ub(j)) + ")");
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+bool validateQpProblem(const QpProblem& p, QpResult& result) {
+  if (!validShapes(p, result)) return false;
+  const Eigen::Index n = p.g.size();
+  const Eigen::Index n_eq = p.b_eq.size();
+  const Eigen::Index n_in = p.l.size();
+  const auto invalid = [&](const std::string& what) { return fail(result, n, QpStatus::InvalidInput, what); };
   if (!allFinite(p.H)) return invalid("H has a non-finite entry");
   if (!allFinite(p.g)) return invalid("g has a non-finite entry");
   if (n_eq > 0 && !allFinite(p.A_eq)) return invalid("A_eq has a non-finite entry");
@@ -124,27 +163,17 @@ bool validateQpProblem(const QpProblem& p, QpResult& result) {
   if (!isSymmetric(p.H, 1e-10 * std::max(1.0, h_scale), asym_i, asym_j))
     return invalid("H is not symmetric: H(" + std::to_string(asym_i) + "," + std::to_string(asym_j) + ") != H(" +
                    std::to_string(asym_j) + "," + std::to_string(asym_i) + ")");
+  return validSides(p, result);
+}
 
-  const double inf = std::numeric_limits<double>::infinity();
-  for (Eigen::Index i = 0; i < n_in; ++i) {
-    if (p.l(i) == inf || p.u(i) == -inf)
-      return invalid("row " + std::to_string(i) + " has l = +inf or u = -inf");
-    if (p.l(i) > p.u(i))
-      return fail(result, n, QpStatus::Infeasible,
-                  "row " + std::to_string(i) + " has l > u (" + std::to_string(p.l(i)) + " > " +
-                      std::to_string(p.u(i)) + ")");
-  }
-  if (has_bounds) {
-    for (Eigen::Index j = 0; j < n; ++j) {
-      if (p.lb(j) == inf || p.ub(j) == -inf)
-        return invalid("variable " + std::to_string(j) + " has lb = +inf or ub = -inf");
-      if (p.lb(j) > p.ub(j))
-        return fail(result, n, QpStatus::Infeasible,
-                    "variable " + std::to_string(j) + " has lb > ub (" + std::to_string(p.lb(j)) + " > " +
-                        std::to_string(p.ub(j)) + ")");
-    }
-  }
-  return true;
+bool validateQpVectors(const QpProblem& p, QpResult& result) {
+  if (!validShapes(p, result)) return false;
+  const auto invalid = [&](const std::string& what) { return fail(result, p.g.size(), QpStatus::InvalidInput, what); };
+  if (!allFinite(p.g)) return invalid("g has a non-finite entry");
+  if (!allFinite(p.b_eq)) return invalid("b_eq has a non-finite entry");
+  if (anyNan(p.l) || anyNan(p.u)) return invalid("l or u has a NaN entry");
+  if (anyNan(p.lb) || anyNan(p.ub)) return invalid("lb or ub has a NaN entry");
+  return validSides(p, result);
 }
 
 double qpObjective(const QpProblem& p, const Eigen::VectorXd& x) {

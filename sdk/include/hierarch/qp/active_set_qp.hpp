@@ -118,7 +118,7 @@ class ActiveSetQp : public QpBackend {
   // Hotstart (active_set_hotstart.cpp).
   bool canHotstart() const;
   bool solveHot(QpResult& result, QpStatus& status);
-  bool matricesMatchKept() const;
+  bool matchesKeptMatrices(const QpProblem& problem) const;
   void keepMatrices();
   void rebuildWorkingSet();
   void refreshWorkingSet();
@@ -148,6 +148,7 @@ class ActiveSetQp : public QpBackend {
   // What the hotstart keeps: the matrices U_, Q_, R_ and the working set belong to.
   Eigen::MatrixXd H_kept_, A_eq_kept_, A_kept_;  // Upper triangle of H; A_eq; A.
   bool kept_ = false, kept_bounds_ = false;
+  bool same_matrices_ = false;  // this solve's H, A_eq, A are the kept copies (matchesKeptMatrices())
   bool kept_copy_ = false;  // H_kept_ etc. are the matrices U_ was factorised from.
   long changed_streak_ = 0;  // Hotstarts in a row that found H or A changed.
   int kept_n_ = -1, kept_eq_ = -1, kept_in_ = -1;
