@@ -50,6 +50,7 @@
 #include <memory>
 
 #include "../max_abs_entry.hpp"
+#include "../full_rank_least_squares.hpp"
 #include "../row_space_elimination.hpp"
 #include "../single_entry_rows.hpp"
 #include "hierarch/model/centroidal.hpp"
@@ -128,6 +129,7 @@ class TsidSolver final : public HierarchySolver {
     order_.assign(max_rows, 0);
     scratch_ = VectorX::Zero(std::max(max_rows, ny_) + 1 + max_rows);  // the eliminations' row norms last
     coordinates_ = VectorX::Zero(ny_);
+    inverse_ = MatrixX::Zero(ny_, ny_);
     reflectors_.reserve(ny_, std::min(max_rows, ny_));
     configured_ = !stages_.empty() || mode_ != Distribution::None;
     if (mode_ != Distribution::None) {
@@ -257,19 +259,19 @@ class TsidSolver final : public HierarchySolver {
   int step(int m, int c0, bool basis_needed = true, bool identity = false) {
     const int r = ny_ - c0;
     auto Zr = Z_.rightCols(r);
-    c_.head(m) = by_.head(m);
-    if (identity) {
-      B_.topLeftCorner(m, r) = Ay_.topRows(m);
-    } else {
-      // A Z and A y: copies of rows of Z and entries of y for the rows on one
-      // variable (a posture's), products for the others.
-      stage_rows_.analyse(Ay_.topRows(m));
-      stage_rows_.multiply(Ay_.topRows(m), Zr, B_.topLeftCorner(m, r));
-      stage_rows_.multiply(Ay_.topRows(m), y_, ay_.head(m));
-      c_.head(m) -= ay_.head(m);
-    }
+    formStage(m, r, identity);
     const double scale = std::max(1.0, solvers::maxAbsEntry(B_.topLeftCorner(m, r)));
-    const int rank = solvers::factorRowSpace(B_.block(0, 0, m, r), rank_tolerance_ * scale, order_, reflectors_, scratch_);
+    const double tol = rank_tolerance_ * scale;
+    // A last stage of full column rank (a posture's rows over the directions
+    // left): its least squares by QR, the same solution (full_rank_least_squares.hpp).
+    if (!basis_needed && m >= r) {
+      if (solvers::solveFullRankLeastSquares(B_.block(0, 0, m, r), c_.head(m), tol, inverse_, scratch_)) {
+        y_.noalias() += Zr * c_.head(r);
+        return c0 + r;
+      }
+      formStage(m, r, identity);  // overwritten: formed again for the general path
+    }
+    const int rank = solvers::factorRowSpace(B_.block(0, 0, m, r), tol, order_, reflectors_, scratch_);
     if (rank == 0) return c0;
     for (int i = 0; i < m; ++i) scratch_[i] = c_[order_[i]];
     c_.head(m) = scratch_.head(m);
@@ -282,6 +284,21 @@ class TsidSolver final : public HierarchySolver {
     y_.noalias() += Zr * u;
     if (basis_needed && rank < r) solvers::applyReflectorsOnTheRight(reflectors_, Z_.block(0, c0, ny_, r), scratch_);
     return c0 + rank;
+  }
+
+  // B = A Z (m x r) and c = b - A y of a stage's rows.
+  void formStage(int m, int r, bool identity) {
+    c_.head(m) = by_.head(m);
+    if (identity) {
+      B_.topLeftCorner(m, r) = Ay_.topRows(m);
+      return;
+    }
+    // Copies of rows of Z and entries of y for the rows on one variable (a
+    // posture's), products for the others.
+    stage_rows_.analyse(Ay_.topRows(m));
+    stage_rows_.multiply(Ay_.topRows(m), Z_.rightCols(r), B_.topLeftCorner(m, r));
+    stage_rows_.multiply(Ay_.topRows(m), y_, ay_.head(m));
+    c_.head(m) -= ay_.head(m);
   }
 
   enum class Distribution { None, Momentum, MinTorque };
@@ -590,6 +607,7 @@ class TsidSolver final : public HierarchySolver {
   std::vector<int> order_;
   solvers::RowSpaceReflectors reflectors_;  // of the current stage (step())
   VectorX coordinates_;
+  MatrixX inverse_;  // the last stage's R^-1 (full_rank_least_squares.hpp)
 };
 
 }  // namespace
