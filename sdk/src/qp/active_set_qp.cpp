@@ -21,6 +21,7 @@
 // of H, the hotstart and the final refinement are in active_set_factorisation.cpp,
 // active_set_hotstart.cpp and active_set_refinement.cpp.
 #include "hierarch/qp/active_set_qp.hpp"
+#include "qp_vector_validation.hpp"
 
 #include <algorithm>
 #include <cmath>

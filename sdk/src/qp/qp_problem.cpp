@@ -1,4 +1,5 @@
 #include "hierarch/qp/qp_problem.hpp"
+#include "qp_vector_validation.hpp"
 
 #include <algorithm>
 #include <cmath>

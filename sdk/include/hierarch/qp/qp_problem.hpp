@@ -58,11 +58,6 @@ struct QpOptions {
 /// returns true.
 bool validateQpProblem(const QpProblem& problem, QpResult& result);
 
-/// validateQpProblem() without the checks of H, A_eq and A (finite, H
-/// symmetric), for a backend that knows them bitwise equal to matrices that
-/// passed it (a hotstart's kept copies): the sizes, g, b_eq, the sides.
-bool validateQpVectors(const QpProblem& problem, QpResult& result);
-
 /// 1/2 x^T H x + g^T x (allocation-free).
 double qpObjective(const QpProblem& problem, const Eigen::VectorXd& x);
 
