@@ -57,6 +57,7 @@ hierarch_sdk_test(task_setters_test problem/task_setters_test.cpp)
 hierarch_sdk_test(robot_state_reader_test problem/robot_state_reader_test.cpp)
 hierarch_sdk_test(max_abs_entry_test solvers/max_abs_entry_test.cpp)
 hierarch_sdk_test(row_space_elimination_test solvers/row_space_elimination_test.cpp)
+hierarch_sdk_test(full_rank_least_squares_test solvers/full_rank_least_squares_test.cpp)
 hierarch_sdk_test(ghc_filtered_regularization_test solvers/ghc_filtered_regularization_test.cpp)
 hierarch_sdk_test(fixed_base_solvers_test solvers/fixed_base_solvers_test.cpp)
 hierarch_sdk_test(reader_mutation_test fuzz/reader_mutation_test.cpp)
@@ -193,6 +194,7 @@ add_dependencies(hqp_torque_elimination_test hierarch_plugin_tasks hierarch_plug
 # HQP's singularity-robust damping: the filter and the solver near a singularity.
 hierarch_test(hqp_singular_damping_test solvers/hqp_singular_damping_test.cpp)
 add_dependencies(hqp_singular_damping_test hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_hqp)
+hierarch_allocation_test(single_entry_rows_test solvers/single_entry_rows_test.cpp)
 hierarch_allocation_test(solver_no_allocation_test solvers/solver_no_allocation_test.cpp)
 target_compile_definitions(solver_no_allocation_test PRIVATE HIERARCH_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/sandbox/configs")
 add_dependencies(solver_no_allocation_test hierarch_plugin_tasks hierarch_plugin_constraints

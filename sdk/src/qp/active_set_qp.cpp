@@ -21,6 +21,7 @@
 // of H, the hotstart and the final refinement are in active_set_factorisation.cpp,
 // active_set_hotstart.cpp and active_set_refinement.cpp.
 #include "hierarch/qp/active_set_qp.hpp"
+#include "qp_vector_validation.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -491,7 +492,9 @@ void ActiveSetQp::computeNorms() {
 QpStatus ActiveSetQp::solve(const QpProblem& problem, QpResult& result) {
   result.iterations = 0;
   result.objective = 0.0;
-  if (!validateQpProblem(problem, result)) {
+  // Matrices bitwise equal to the kept (validated) copies: only the vectors are checked.
+  same_matrices_ = matchesKeptMatrices(problem);
+  if (!(same_matrices_ ? validateQpVectors(problem, result) : validateQpProblem(problem, result))) {
     kept_ = false;
     return result.status;
   }
