@@ -1,5 +1,5 @@
 add_subdirectory(weighted)
 hierarch_add_plugin(solver-hqp SOURCES hqp/hqp_solver.cpp)
-hierarch_add_plugin(solver-tsid SOURCES tsid/tsid_solver.cpp)
+hierarch_add_plugin(solver-tsid SOURCES tsid/tsid_solver.cpp tsid/momentum_rate_saturation.cpp)
 hierarch_add_plugin(solver-ghc SOURCES ghc/ghc_solver.cpp ghc/strict_cascade.cpp)
 hierarch_add_plugin(solver-ghc-quasistatic SOURCES ghc_quasistatic/ghc_quasistatic_solver.cpp)

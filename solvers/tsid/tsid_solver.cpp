@@ -37,6 +37,10 @@
 // null(A); `momentum`: z = 0; `min-torque`: z = argmin |tau(f)|^2 by a QP,
 // with optional friction pyramids, CoP rectangles and |M_x| bounds. The CoM
 // task itself leaves the recursion (the momentum rate is fixed by f).
+// min-torque with `saturation: {angular_weight: s_a}`: when no admissible f
+// meets Hdot* (a push), f is first the admissible one closest to it, the
+// angular rows weighted by s_a (momentum_rate_saturation.hpp); the torque is
+// then minimised around it.
 // A contact whose constraint is disabled gets no wrench (its columns of A are
 // dropped). With `momentum`, every wrench task on an enabled contact is a
 // set-point: its rows E f = e (Nori et al. eq. 16 with w_arm = w_d) join
@@ -51,6 +55,7 @@
 
 #include "../max_abs_entry.hpp"
 #include "../row_space_elimination.hpp"
+#include "momentum_rate_saturation.hpp"
 #include "hierarch/model/centroidal.hpp"
 #include "hierarch/config/config_error.hpp"
 #include "hierarch/problem/hierarchy_solver.hpp"
@@ -195,6 +200,12 @@ class TsidSolver final : public HierarchySolver {
         out.x.setZero();
         return;
       }
+      if (saturation_ && !saturateMomentumRate()) {
+        out.status = SolveStatus::Infeasible;
+        out.message = "force distribution: the momentum-rate saturation QP failed";
+        out.x.setZero();
+        return;
+      }
       // Rows [0 I] y = C f: the wrenches at the contact frames' origins.
       Ay_.topRows(nw_).setZero();
       Ay_.block(0, nv_, nw_, nw_).setIdentity();
@@ -321,6 +332,7 @@ class TsidSolver final : public HierarchySolver {
       }
       contacts.checkNoUnknownKeys();  // a name that is no declared contact
     }
+    readSaturation(setup);
     if (mode_ == Distribution::None) return;
     for (int i = 0; i < nc; ++i) {
       const ContactVariable& cv = layout_.contacts()[i];
@@ -340,6 +352,20 @@ class TsidSolver final : public HierarchySolver {
       qp_ = setup.make_qp();
       if (!qp_) throw ConfigError("solver 'tsid': min-torque needs a QP backend");
     }
+  }
+
+  // `saturation: {angular_weight}` (min-torque only: its bounds are what saturates).
+  void readSaturation(const SolverSetup& setup) {
+    const ConfigNode& c = setup.config;
+    if (!c.has("saturation")) return;
+    const ConfigNode s = c.child("saturation");
+    if (!s.isMap()) c.failAt("saturation", "expected a map {angular_weight}");
+    if (mode_ != Distribution::MinTorque)
+      c.failAt("saturation", "needs force_distribution: min-torque (the saturation keeps its friction and CoP bounds)");
+    const double angular_weight = s.get<double>("angular_weight", 0.1);
+    if (!(angular_weight > 0.0) || !std::isfinite(angular_weight)) s.failAt("angular_weight", "must be a positive number");
+    s.checkNoUnknownKeys();
+    saturation_ = std::make_unique<solvers::MomentumRateSaturation>(setup.make_qp(), angular_weight);
   }
 
   void configureDistribution() {
@@ -384,6 +410,9 @@ class TsidSolver final : public HierarchySolver {
     qp_problem_.resize(nz_, 0, n_in_);
     qp_->reserve(nz_, 0, n_in_);
     qp_result_.x = VectorX::Zero(nz_);
+    if (saturation_) saturation_->configure(nf_, n_in_);
+    sat_l_ = VectorX::Zero(n_in_);
+    sat_u_ = VectorX::Zero(n_in_);
     // The constant rows of the inequalities, over f = [f; m] at the centres.
     rows_per_contact_ = 1 + (mu_ > 0.0 ? 4 : 0) + (use_cop_ ? 4 : 0) + (max_mx_ > 0.0 ? 1 : 0);
     for (int i = 0, r = 0; i < nc; ++i) {
@@ -495,6 +524,19 @@ class TsidSolver final : public HierarchySolver {
     return true;
   }
 
+  // Replaces the exact f_ by the admissible wrenches closest to Hdot* (the
+  // same bounds as the torque QP, a disabled contact's rows free).
+  bool saturateMomentumRate() {
+    sat_l_ = dl_;
+    sat_u_ = du_;
+    for (std::size_t i = 0; i < enabled_.size(); ++i)
+      if (!enabled_[i]) {
+        sat_l_.segment(rows_per_contact_ * i, rows_per_contact_).setConstant(-kInf);
+        sat_u_.segment(rows_per_contact_ * i, rows_per_contact_).setConstant(kInf);
+      }
+    return saturation_->solve(Amap_, hdot_, D_, sat_l_, sat_u_, f_);
+  }
+
   // After the recursion (q'' fixed): z = argmin |tau0 + G z|^2 subject to the
   // inequalities, G = T_f C Z. q'' is unchanged: A Z z = 0 leaves the total
   // wrench, hence the floating-base rows of the equation of motion, unchanged.
@@ -533,6 +575,7 @@ class TsidSolver final : public HierarchySolver {
   const VectorX& distributedWrenches() const { return f_; }
   const MatrixX& centroidalMap() const { return Amap_; }
   const Vector6& momentumRateTarget() const { return hdot_; }
+  double saturationShortfall() const { return saturation_ ? saturation_->lastShortfall() : 0.0; }
 
  private:
   static constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -556,6 +599,8 @@ class TsidSolver final : public HierarchySolver {
   Vector6 hdot_ = Vector6::Zero();
   std::vector<int> order_f_;
   std::unique_ptr<QpBackend> qp_;
+  std::unique_ptr<solvers::MomentumRateSaturation> saturation_;
+  VectorX sat_l_, sat_u_;
   QpProblem qp_problem_;
   QpResult qp_result_;
   double rank_tolerance_ = 1e-9;

@@ -214,6 +214,87 @@ TEST(TsidForceDistribution, MinTorqueBoundsAreHeld) {
   EXPECT_GE(solved, 25);
 }
 
+// ---- saturation: the admissible momentum rate closest to the reference ----
+
+// min-torque with the bounds of scenario H5 (friction 0.5, CoP rectangles 1 cm
+// inside the soles, f_z >= 5 N), optionally `saturation: {angular_weight}`.
+std::string boundedYaml(const std::string& saturation) {
+  const std::string box = "{cop_x: [-0.06, 0.06], cop_y: [-0.02, 0.02]}";
+  return yaml("min-torque", ", friction: 0.5, min_normal_force: 5" + saturation,
+              "{left_foot: " + box + ", right_foot: " + box + "}");
+}
+
+void expectInsideTheBounds(const VectorX& wrenches) {
+  for (int foot = 0; foot < 2; ++foot) {
+    const auto w = wrenches.segment<6>(6 * foot);
+    EXPECT_GE(w[2], 5.0 - 1e-6) << "foot " << foot;
+    EXPECT_LE(std::abs(w[0]), 0.5 * w[2] + 1e-6) << "foot " << foot;
+    EXPECT_LE(std::abs(w[1]), 0.5 * w[2] + 1e-6) << "foot " << foot;
+    EXPECT_LE(std::abs(w[4]), 0.06 * w[2] + 1e-6) << "foot " << foot;
+    EXPECT_LE(std::abs(w[3]), 0.02 * w[2] + 1e-6) << "foot " << foot;
+  }
+}
+
+// Within reach the saturation changes nothing: where the bounded min-torque
+// distribution solves, the saturated one gives the same total wrench (to the
+// 1e-8 regularisation) and a torque norm no larger (the torque QP starts from
+// another admissible point and reaches its optimum at least as well).
+TEST(TsidForceDistribution, SaturationChangesNothingWithinReach) {
+  auto plain = make(boundedYaml(""));
+  auto saturated = make(boundedYaml(", saturation: {angular_weight: 0.1}"));
+  std::mt19937 gen(5);
+  int compared = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const RobotState s = randomState(*plain, gen, 0.05);
+    const Command& a = plain->update(s, 0.0);
+    if (a.status != SolveStatus::Optimal) continue;
+    ++compared;
+    const Command& b = saturated->update(s, 0.0);
+    ASSERT_EQ(b.status, SolveStatus::Optimal) << b.message;
+    const Wrenches wa = totalWrench(*plain, s, a.wrenches), wb = totalWrench(*saturated, s, b.wrenches);
+    EXPECT_LT((wa.total - wb.total).norm(), 1e-5 * (1.0 + wa.total.norm())) << "trial " << trial;
+    EXPECT_LE(b.tau.norm(), a.tau.norm() + 1e-4 * (1.0 + a.tau.norm())) << "trial " << trial;
+    expectInsideTheBounds(b.wrenches);
+  }
+  EXPECT_GE(compared, 15);
+}
+
+// Out of reach (the CoM target 0.1 m ahead: kp 0.1 = 3 m/s^2 forward, 89 N,
+// within friction, but its pitch moment about the CoM, 48 N m, is beyond the
+// 17.5 N m that the CoPs in the soles give) the bounded distribution is
+// infeasible; saturated, the step solves inside the bounds, the linear
+// momentum rate is kept closer than the angular one (angular_weight 0.1), and
+// a large angular weight trades the other way.
+TEST(TsidForceDistribution, SaturationKeepsTheLinearRateFirstOutOfReach) {
+  auto plain = make(boundedYaml(""));
+  auto linear_first = make(boundedYaml(", saturation: {angular_weight: 0.1}"));
+  auto angular_first = make(boundedYaml(", saturation: {angular_weight: 10}"));
+  const RobotState s = plain->initialState();
+  Data data(plain->model());
+  const Vector3 target = centerOfMass(plain->model(), data, s.q) + Vector3(0.1, 0.0, 0.0);
+  Vector6 shortfall[2];
+  int k = 0;
+  for (Controller* c : {plain.get(), linear_first.get(), angular_first.get()}) {
+    ASSERT_TRUE(c->task("com").setTarget(target));
+    const Command& cmd = c->update(s, 0.0);
+    if (c == plain.get()) {
+      EXPECT_EQ(cmd.status, SolveStatus::Infeasible);
+      continue;
+    }
+    ASSERT_EQ(cmd.status, SolveStatus::Optimal) << cmd.message;
+    expectInsideTheBounds(cmd.wrenches);
+    const double mass = c->model().totalMass();
+    Vector6 reference;
+    reference << mass * (30.0 * 0.1 * Vector3::UnitX() - c->model().gravity), Vector3::Zero();  // at rest: L = 0
+    shortfall[k++] = totalWrench(*c, s, cmd.wrenches).total - reference;
+  }
+  const double linear_first_force = shortfall[0].head<3>().norm(), linear_first_moment = shortfall[0].tail<3>().norm();
+  EXPECT_GT(linear_first_moment, 10.0);  // the pitch moment gives way ...
+  EXPECT_LT(linear_first_force, 0.1 * linear_first_moment);  // ... before the forward force
+  EXPECT_GT(shortfall[1].head<3>().norm(), 5.0 * linear_first_force);  // angular first: the force gives way
+  EXPECT_LT(shortfall[1].tail<3>().norm(), linear_first_moment);
+}
+
 TEST(TsidForceDistribution, ConfigurationErrors) {
   EXPECT_THROW(make(yaml("magic")), ConfigError);
   EXPECT_THROW(make(yaml("momentum", ", com_task: posture")), ConfigError);
@@ -221,6 +302,11 @@ TEST(TsidForceDistribution, ConfigurationErrors) {
   EXPECT_THROW(make(yaml("min-torque", "", "{left_fot: {cop_x: [-0.07, 0.07]}}")), ConfigError);
   EXPECT_THROW(make(yaml("min-torque", "", "{left_foot: {cop_z: [-0.07, 0.07]}}")), ConfigError);
   EXPECT_NO_THROW(make(yaml("min-torque", "", "{left_foot: {cop_x: [-0.07, 0.07], cop_y: [-0.03, 0.03]}}")));
+  // saturation: min-torque only (its bounds), a positive angular weight, no unknown key.
+  EXPECT_THROW(make(yaml("momentum", ", saturation: {angular_weight: 0.1}")), ConfigError);
+  EXPECT_THROW(make(yaml("min-torque", ", saturation: {angular_weight: 0}")), ConfigError);
+  EXPECT_THROW(make(yaml("min-torque", ", saturation: {angular_wieght: 0.1}")), ConfigError);
+  EXPECT_NO_THROW(make(yaml("min-torque", ", saturation: {}")));
 }
 
 // ---- H2(b): point contacts, disabled contacts and wrench set-points --------
