@@ -1,16 +1,18 @@
-# Scenario H5 — pushes (issue 14): humanoid32 balancing on both feet (the
-# H2(a) controller, h2a_controller.yaml: tsid force distribution; also
-# --solver hqp | weighted | ghc) under a seeded random sequence of horizontal
-# pushes at the chest, one every 2 s, each 0.1 s long, its size uniform in
+# Scenario H5 — pushes (issue 14): humanoid32 balancing on both feet (its
+# push-recovery controller h5_controller.yaml, the H2(a) tasks with a bent-knee
+# stance, LIP gains, angular-momentum damping and contact margins: tsid
+# saturated force distribution; also --solver hqp | weighted | ghc) under a
+# seeded random sequence of horizontal pushes at the chest, one every 2 s, each 0.1 s long, its size uniform in
 # [0.5, 8] N s and its direction uniform, the sizes in increasing order (so
 # that a fall, which ends the useful part of a run, comes as late as it can),
 # for 10 simulated minutes. Each push
 # is judged over the 2 s after it (no fall, no step not solved as posed, no
 # foot slip over 1 cm); metrics.json reports the largest impulse survived per
-# direction (docs/results.md, H5). The test runs the first pushes only.
+# direction (docs/results.md, H5). The tests run the first pushes, and 4 N s
+# in each of the 8 directions (tests/sandbox/push_scenario_test.cpp).
 # Run:  build/bin/hierarch sandbox run sandbox/scenarios/h5_pushes.yaml [--solver hqp|weighted|ghc] [--duration 20]
 name: h5_pushes
-controller: h2a_controller.yaml
+controller: h5_controller.yaml
 duration: 600
 gravity: true
 scene:

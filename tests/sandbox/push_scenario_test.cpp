@@ -5,11 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "hierarch/sandbox/log_table.hpp"
 #include "hierarch/sandbox/push_sequence.hpp"
 #include "hierarch/sandbox/scenario.hpp"
 #include "hierarch/sandbox/simulation_log.hpp"
+#include "hierarch/sandbox/yaml_overrides.hpp"
 #include "support/config_error_message.hpp"
 #include "support/scenario_run.hpp"
 
@@ -89,6 +91,33 @@ TEST(PushScenario, H5FirstPushesAreSurvivedAndAppliedAsTheirImpulse) {
   double largest = 0.0;
   for (const double x : m.push_largest_survived) largest = std::max(largest, x);
   EXPECT_NEAR(largest, scenario.pushes.pushes[3].impulse.norm(), 1e-12);  // the staircase's fourth step
+}
+
+// Issue 14's target on H5's controller (h5_controller.yaml: the bent-knee
+// stance, LIP gains, angular-momentum damping, contact margins): a 4 N s push
+// (the target) in each of the 8 directions, one every 2 s, each survived under
+// tsid (no fall, no failed step, no sole slip over 1 cm). H2(a)'s controller,
+// which H5 used before, fails the lateral and backward ones (first failure at
+// 2.84 N s alone, 1.98 N s in the staircase: docs/results.md, H5).
+TEST(PushScenario, H5ControllerSurvivesTheTargetImpulseInEveryDirection) {
+  std::string list = "{frame: chest_link, duration: 0.1, judge: {window: 2.0, max_slip: 0.01, fall_height: 0.8}, list: [";
+  const double pi = std::acos(-1.0);
+  for (int k = 0; k < 8; ++k) {
+    char push[96];
+    std::snprintf(push, sizeof push, "%s{at: %d, impulse: [%.6f, %.6f, 0]}", k > 0 ? ", " : "", 1 + 2 * k,
+                  4.0 * std::cos(k * pi / 4.0), 4.0 * std::sin(k * pi / 4.0));
+    list += push;
+  }
+  ScenarioOverrides overrides;
+  overrides.scenario.push_back(parseOverrideAssignment("scenario.pushes=" + list + "]}", "test"));
+  const RunResult r = test::runShippedScenario("h5_pushes", 17.0, overrides);
+  const RunMetrics& m = r.metrics;
+  EXPECT_EQ(m.pushes_judged, 8);
+  EXPECT_EQ(m.pushes_survived, 8);
+  EXPECT_EQ(r.failed_steps, 0) << r.first_failure;
+  EXPECT_FALSE(m.fell);
+  ASSERT_EQ(m.push_largest_survived.size(), 8u);
+  for (int sector = 0; sector < 8; ++sector) EXPECT_NEAR(m.push_largest_survived[sector], 4.0, 1e-9) << "sector " << sector;
 }
 
 }  // namespace

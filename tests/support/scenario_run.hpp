@@ -13,9 +13,11 @@
 
 namespace hierarch::test {
 
-inline sandbox::RunResult runShippedScenario(const std::string& scenario, double duration) {
+inline sandbox::RunResult runShippedScenario(const std::string& scenario, double duration,
+                                            const sandbox::ScenarioOverrides& overrides = {}) {
   sandbox::RunOptions options;
   options.plots = false;
+  options.overrides = overrides;
   options.duration = duration;
   // One directory per test: ctest runs tests of the same scenario at once.
   const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
