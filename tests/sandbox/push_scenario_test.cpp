@@ -117,7 +117,8 @@ TEST(PushScenario, H5ControllerSurvivesTheTargetImpulseInEveryDirection) {
   EXPECT_EQ(r.failed_steps, 0) << r.first_failure;
   EXPECT_FALSE(m.fell);
   ASSERT_EQ(m.push_largest_survived.size(), 8u);
-  for (int sector = 0; sector < 8; ++sector) EXPECT_NEAR(m.push_largest_survived[sector], 4.0, 1e-9) << "sector " << sector;
+  for (int sector = 0; sector < 8; ++sector)  // the list prints 6 decimals: 4 N s to 2e-7
+    EXPECT_NEAR(m.push_largest_survived[sector], 4.0, 1e-6) << "sector " << sector;
 }
 
 }  // namespace
