@@ -6,7 +6,7 @@
 # table under its name. Each number of those tables is a metric of a case's
 # metrics.json (the case's command.txt reruns it alone), but for the H1 rows of
 # h1_contact_windows.py and the K2 rows of k2_contact_rows.py, computed from
-# the runs' log.csv and events.csv.
+# the runs' log.csv and events.csv, and the H3 rows of h3_extreme_rows.py.
 #   sandbox/sweeps/regenerate.sh [OUT] [HIERARCH] [SWEEP.yaml ...]
 # OUT defaults to sandbox-out/sweeps, HIERARCH to build/bin/hierarch; JOBS=N
 # (environment) runs N cases at once (default: each sweep's `jobs:`, 2).
@@ -43,6 +43,11 @@ for sweep in "${sweeps[@]}"; do
   if [[ "$name" == h1_quasistatic || "$name" == h1_icub_quasistatic ]] && compgen -G "$out/$name/0*/log.csv" > /dev/null; then
     { echo; echo "\`sandbox/sweeps/h1_contact_windows.py $out/$name/0*\`:"; echo;
       python3 "$here/h1_contact_windows.py" "$out/$name"/0*/; } >> "$tables" || status=1
+  fi
+  # H3: the rows at the CoM's extreme and the step times, from the lean-stance runs' log.csv.
+  if [[ "$name" == h3_stances ]] && compgen -G "$out/$name/00[013]*/log.csv" > /dev/null; then
+    { echo; echo "\`sandbox/sweeps/h3_extreme_rows.py $out/$name/00[013]*\`:"; echo;
+      python3 "$here/h3_extreme_rows.py" "$out/$name"/00[013]*/; } >> "$tables" || status=1
   fi
 done
 echo "tables: $tables"
