@@ -185,6 +185,40 @@ TEST(ControllerHierarchy, BlendedSwitchKeepsActiveBounds) {
   }
 }
 
+// A solver of the user's that fills SolverOutput::task_objectives (sized by
+// the controller, NaN on entry): the outgoing instance of a blend gets the
+// same contract. It reports each task's index as its objective and the
+// command's objective residuals are then the tasks' residuals at the blend.
+class ObjectiveWritingSolver final : public HierarchySolver {
+ public:
+  explicit ObjectiveWritingSolver(const SolverSetup& setup) : n_(setup.layout.size()) {}
+  const char* type() const override { return "objective-writer"; }
+  void configure(const std::vector<Task*>&, const Priorities&, const std::vector<Constraint*>&) override {}
+  void solve(const ControlContext&, const std::vector<Task*>& tasks, const std::vector<Constraint*>&,
+             SolverOutput& out) override {
+    ASSERT_EQ(out.task_objectives.size(), static_cast<int>(tasks.size()));
+    ASSERT_TRUE(std::isnan(out.task_objectives[0]));
+    for (int k = 0; k < out.task_objectives.size(); ++k) out.task_objectives[k] = k;
+    out.x = VectorX::Zero(n_);
+    out.status = SolveStatus::Optimal;
+  }
+
+ private:
+  int n_;
+};
+
+TEST(ControllerHierarchy, TheOutgoingSolverOfABlendGetsTheOutputContract) {
+  PluginRegistry::global().addSolver("objective-writer", [](const SolverSetup& setup) {
+    return std::unique_ptr<HierarchySolver>(new ObjectiveWritingSolver(setup));
+  });
+  auto c = arm("objective-writer");
+  step(*c, 0.0);
+  c->setHierarchy({{"ee"}, {"elbow"}, {"posture"}}, 0.0, 1.0);
+  const Command& cmd = step(*c, 0.5);
+  ASSERT_EQ(cmd.status, SolveStatus::Optimal) << cmd.message;
+  for (const TaskReport& r : cmd.tasks) EXPECT_EQ(r.objective_residual, r.residual) << r.name;
+}
+
 TEST(ControllerHierarchy, LevelSwitchesOptionIsChecked) {
   try {
     arm("hqp", "level_switches: smooth\n");

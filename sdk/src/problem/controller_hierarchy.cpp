@@ -107,7 +107,7 @@ bool Controller::beginBlend(double t, double duration) {
   }
   std::unique_ptr<HierarchySolver> next = blend_.takeSpare();
   if (!next) next = make_solver_();
-  blend_.start(std::move(solver_), t, t + duration, layout_.size());
+  blend_.start(std::move(solver_), t, t + duration, layout_.size(), numTasks());
   solver_ = std::move(next);
   configureSolver();
   return true;
@@ -153,8 +153,8 @@ void Controller::insertTask(const std::string& name, double t, double duration) 
     return;
   }
   // weighted: a cosine ramp of the weight; hqp, tsid with instant switches: the weight at t + duration.
-  const bool blend = std::string(solver_->type()) == "weighted";
-  weight_ramps_[i] = ScalarRamp{tasks_[i]->weight(), active_weight_[i], blend ? t : t + duration, t + duration, true};
+  const bool ramps = std::string(solver_->type()) == "weighted";
+  weight_ramps_[i] = ScalarRamp{tasks_[i]->weight(), active_weight_[i], ramps ? t : t + duration, t + duration, true};
 }
 
 void Controller::deleteTask(const std::string& name, double t, double duration) {
@@ -167,11 +167,11 @@ void Controller::deleteTask(const std::string& name, double t, double duration) 
     alphas_pending_ = true;
     return;
   }
-  const bool blend = std::string(solver_->type()) == "weighted";
+  const bool ramps = std::string(solver_->type()) == "weighted";
   active_weight_[i] = weight_ramps_[i].active ? weight_ramps_[i].to : tasks_[i]->weight();
   // hqp, tsid: the weight goes to 0 at t + duration, and with blended
   // switches the new solver leaves the task out of its levels from t on.
-  weight_ramps_[i] = ScalarRamp{tasks_[i]->weight(), 0.0, blend ? t : t + duration, t + duration, true};
+  weight_ramps_[i] = ScalarRamp{tasks_[i]->weight(), 0.0, ramps ? t : t + duration, t + duration, true};
   if (!beginBlend(t, duration) && blendsLevelSwitches()) configureSolver();
 }
 

@@ -6,11 +6,11 @@
 
 namespace hierarch {
 
-void SolutionBlend::start(std::unique_ptr<HierarchySolver> outgoing, double t1, double t2, int n) {
+void SolutionBlend::start(std::unique_ptr<HierarchySolver> outgoing, double t1, double t2, int n, int num_tasks) {
   stop();
   outgoing_ = std::move(outgoing);
   out_.x = VectorX::Zero(n);
-  out_.task_objectives.resize(0);
+  out_.task_objectives = VectorX::Constant(num_tasks, std::numeric_limits<double>::quiet_NaN());
   t1_ = t1, t2_ = t2;
   active_ = outgoing_ != nullptr && t2 > t1;
   if (!active_) stop();
@@ -32,6 +32,7 @@ void SolutionBlend::mix(const ControlContext& ctx, const std::vector<Task*>& tas
   out_.iterations = 0;
   out_.message = "";
   out_.failed_level = -1;
+  out_.task_objectives.setConstant(std::numeric_limits<double>::quiet_NaN());  // NaN on entry, as the Controller's
   outgoing_->solve(ctx, tasks, constraints, out_);
   incoming.iterations += out_.iterations;
   if (out_.status != SolveStatus::Optimal || !out_.x.allFinite()) {

@@ -19,10 +19,12 @@ namespace hierarch {
 class SolutionBlend {
  public:
   /// Starts a blend from `outgoing` (configured, with the old hierarchy) over
-  /// [t1, t2]; n = the layout's size. A blend already under way ends at once
+  /// [t1, t2]; n = the layout's size, num_tasks = the controller's (the
+  /// outgoing solver's output is sized as the Controller sizes its own, the
+  /// SolverOutput contract). A blend already under way ends at once
   /// (its outgoing solver becomes the spare; a change in the middle of a
   /// blend jumps to the mix's incoming side). May allocate.
-  void start(std::unique_ptr<HierarchySolver> outgoing, double t1, double t2, int n);
+  void start(std::unique_ptr<HierarchySolver> outgoing, double t1, double t2, int n, int num_tasks);
   /// Whether a blend under way started at t1: a second change at the same
   /// instant joins it (the outgoing hierarchy stays the one before both).
   bool startsAt(double t1) const { return active_ && t1 == t1_; }
