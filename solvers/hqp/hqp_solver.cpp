@@ -30,6 +30,10 @@
 //                     refinement_steps: (default 3, >= 0) proximal-point re-solves per level at most,
 //                     rank_tolerance: (default 1e-7) relative rank threshold: directions a level
 //                     sees more weakly than this count as its null space,
+//                     singular_velocity_damping: kv (default 0, 1/s): damped directions pulled
+//                     toward qdd = -kv v instead of keeping qdd (damped_direction_reference.hpp),
+//                     singular_handover: h (default 0: off; > 1): near the rank threshold the
+//                     damped directions move to what the level below asks,
 //                     torque_elimination: (default true) the hard equalities' null space with
 //                     the torques eliminated first (torque_eliminated_null_space.hpp); false:
 //                     by the Householder LQ of all the hard rows (the former path, same results).
@@ -40,6 +44,7 @@
 #include "../row_space_elimination.hpp"
 #include "../single_entry_rows.hpp"
 #include "level_trace.hpp"
+#include "damped_direction_reference.hpp"
 #include "singular_value_filter.hpp"
 #include "torque_eliminated_null_space.hpp"
 #include "hierarch/problem/hierarchy_solver.hpp"
@@ -84,6 +89,12 @@ class HqpSolver final : public HierarchySolver {
     singular_threshold_ = setup.config.get<double>("singular_threshold", kDefaultSingularThreshold);
     if (!(singular_threshold_ > 0.0)) setup.config.failAt("singular_threshold", "must be positive");
     refinement_steps_ = setup.config.boundedInt("refinement_steps", 3, 0, kMaxRefinementSteps);
+    singular_velocity_damping_ = setup.config.get<double>("singular_velocity_damping", 0.0);
+    if (!(singular_velocity_damping_ >= 0.0) || !std::isfinite(singular_velocity_damping_))
+      setup.config.failAt("singular_velocity_damping", "must be a finite gain >= 0 (1/s; 0: damped directions keep qdd)");
+    singular_handover_ = setup.config.get<double>("singular_handover", 0.0);
+    if (!(singular_handover_ == 0.0 || (singular_handover_ > 1.0 && std::isfinite(singular_handover_))))
+      setup.config.failAt("singular_handover", "must be 0 (off) or a finite ratio > 1 over the rank threshold");
     eliminate_torques_ = setup.config.get<bool>("torque_elimination", true);
     const std::string trace = setup.config.get<std::string>("trace", "");
     if (!trace.empty() && !trace_.open(trace)) setup.config.failAt("trace", "cannot write '" + trace + "'");
@@ -126,6 +137,8 @@ class HqpSolver final : public HierarchySolver {
     least_norm_.qp = make_qp_();
     sizeLevel(least_norm_, cap_);
     filter_.reserve(max_rows, cap_);
+    pull_.reserve(max_rows);
+    u_ = VectorX::Zero(nx_);
     A_ = MatrixX::Zero(max_rows, nx_);
     b_ = VectorX::Zero(max_rows);
     res_ = VectorX::Zero(max_rows);
@@ -217,6 +230,7 @@ class HqpSolver final : public HierarchySolver {
       p.H.diagonal().tail(n - r).setConstant(scale_h);  // padding variables: stay at 0
       p.g.setZero();
       p.g.head(rank).noalias() = 2.0 * L.transpose() * res_.head(m);
+      pullDampedDirections(l, c0, rank, rank_tolerance_ * scale, ctx, tasks, p);
       out.failed_level = static_cast<int>(l);
       if (!solveLevel(level, r, rank, scale_h, out, worst)) return;
       if (trace_.on())
@@ -253,6 +267,39 @@ class HqpSolver final : public HierarchySolver {
     const int rank = solvers::eliminateRowSpace(AZ_.block(0, 0, n_eq_, nx_), Z_.block(0, 0, nx_, nx_), tol, perm_, work_);
     solveTrapezoidal(n_eq_, rank, 0);
     return rank;
+  }
+
+  /// The reference c_i of each damped direction (damped_direction_reference.hpp):
+  /// g -= 2 lambda_i^2 c_i v_i, so the level minimises lambda_i^2 (v_i^T z - c_i)^2
+  /// there. Nothing when neither reference is on (c_i = 0, as before).
+  void pullDampedDirections(std::size_t l, int c0, int rank, double rank_threshold, const ControlContext& ctx,
+                            const std::vector<Task*>& tasks, QpProblem& p) {
+    if (!(singular_velocity_damping_ > 0.0) && !(singular_handover_ > 1.0)) return;
+    const auto Zs = Z_.block(0, c0, nx_, rank);
+    for (int j = 0; j < filter_.damped(); ++j) {
+      const auto v = filter_.dampedDirection(j).head(rank);
+      u_.noalias() = Zs * v;
+      double c = singular_velocity_damping_ > 0.0
+                     ? solvers::velocityDampingCoordinate(u_, x_, ctx.state.v, ctx.layout.qddOffset(), singular_velocity_damping_)
+                     : 0.0;
+      const double w = solvers::handOverWeight(filter_.dampedSingularValue(j), rank_threshold, singular_handover_);
+      if (w > 0.0) c = (1.0 - w) * c + w * lowerLevelsCoordinate(l, tasks);
+      p.g.head(rank) -= (2.0 * filter_.dampedLambda2(j) * c) * v;
+    }
+  }
+
+  /// What the first level below l that sees u_ asks along it (1-D least
+  /// squares), or the least-norm level's wish -u.x when none does.
+  double lowerLevelsCoordinate(std::size_t l, const std::vector<Task*>& tasks) {
+    for (std::size_t k = l + 1; k < levels_.size(); ++k) {
+      pull_.clear();
+      for (const int t : levels_[k].tasks) {
+        const Task& task = *tasks[t];
+        if (task.weight() > 0.0 && task.dimension() > 0) pull_.add(task.matrix(), task.vector(), task.weight(), u_, x_);
+      }
+      if (pull_.sees()) return pull_.coordinate();
+    }
+    return -u_.dot(x_) / u_.squaredNorm();
   }
 
   /// min |x + Z z|^2 over the remaining free directions, under the inequalities.
@@ -458,6 +505,10 @@ class HqpSolver final : public HierarchySolver {
   static constexpr double kDefaultSingularDamping = 0.1, kDefaultSingularThreshold = 0.1;
   double singular_damping_ = kDefaultSingularDamping, singular_threshold_ = kDefaultSingularThreshold;
   double sr_damping_ = 0.0;
+  // Where the damped directions are pulled (damped_direction_reference.hpp).
+  double singular_velocity_damping_ = 0.0, singular_handover_ = 0.0;
+  solvers::LowerLevelPull pull_;
+  VectorX u_;
   solvers::SingularValueFilter filter_;
   long refused_levels_ = 0;  // level QP points refused since configure() (finishStep; the trace's `refused`)
   bool seen_damped_ = false;  // the last level's diagnostics (trace)

@@ -188,9 +188,10 @@ void Controller::readSolver(const ConfigNode& config, const ControllerOverrides&
   solver.checkNoUnknownKeys();
   make_solver_ = [reg, solver_type, setup]() { return reg->createSolver(solver_type, setup); };
   const std::string switches = config.get<std::string>("level_switches", "blend");
-  if (switches != "blend" && switches != "instant")
-    config.failAt("level_switches", "expected 'blend' or 'instant', got '" + switches + "'");
-  blend_level_switches_ = switches == "blend";
+  if (switches != "blend" && switches != "references" && switches != "instant")
+    config.failAt("level_switches", "expected 'blend', 'references' or 'instant', got '" + switches + "'");
+  blend_level_switches_ = switches != "instant";
+  steer_references_ = switches == "references";
 }
 
 void Controller::addTask(const ConfigNode& node, int level) {
@@ -390,8 +391,7 @@ void Controller::solveStep(const RobotState& state, double time) {
   output_.message = "";
   output_.task_objectives.setConstant(std::numeric_limits<double>::quiet_NaN());
   output_.failed_level = -1;
-  solver_->solve(ctx, task_views_, constraint_views_, output_);
-  if (output_.status == SolveStatus::Optimal) blend_.mix(ctx, task_views_, constraint_views_, output_);
+  solveHierarchy(ctx);
   command_.iterations = output_.iterations;
   command_.status = output_.status;
   command_.cause = FailureCause{};
@@ -422,6 +422,20 @@ void Controller::solveStep(const RobotState& state, double time) {
     command_.tasks[i].objective_residual = !ok ? 0.0 : std::isfinite(own) ? own : command_.tasks[i].residual;
     command_.tasks[i].error = t.error().norm();
   }
+}
+
+void Controller::solveHierarchy(const ControlContext& ctx) {
+  if (steer_references_ && blend_.solveOutgoing(ctx, task_views_, constraint_views_)) {
+    // The new hierarchy, strict, for references steered from what the old one gives.
+    blend_.steerReferences(ctx.time, task_views_);
+    solver_->solve(ctx, task_views_, constraint_views_, output_);
+    blend_.restoreReferences(task_views_);
+    output_.iterations += blend_.outgoingIterations();
+    output_.task_objectives.setConstant(std::numeric_limits<double>::quiet_NaN());  // of the steered references
+    return;
+  }
+  solver_->solve(ctx, task_views_, constraint_views_, output_);
+  if (output_.status == SolveStatus::Optimal) blend_.mix(ctx, task_views_, constraint_views_, output_);
 }
 
 void Controller::checkUnenforcedRows() {

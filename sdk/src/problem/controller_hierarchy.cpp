@@ -107,7 +107,7 @@ bool Controller::beginBlend(double t, double duration) {
   }
   std::unique_ptr<HierarchySolver> next = blend_.takeSpare();
   if (!next) next = make_solver_();
-  blend_.start(std::move(solver_), t, t + duration, layout_.size(), numTasks());
+  blend_.start(std::move(solver_), t, t + duration, layout_.size(), task_views_);
   solver_ = std::move(next);
   configureSolver();
   return true;

@@ -137,6 +137,8 @@ class Controller {
   /// instance, configured now, solves the one after it. False (nothing
   /// done) when the solver or the configuration does not blend.
   bool beginBlend(double t, double duration);
+  /// The solver's step, with a level switch under way blended as configured.
+  void solveHierarchy(const ControlContext& ctx);
   bool blendsLevelSwitches() const;
   /// The levels the solver is configured with: priorities_, less the
   /// deleted tasks when level switches blend (they leave the levels instead
@@ -170,7 +172,8 @@ class Controller {
   Priorities priorities_;
   std::unique_ptr<HierarchySolver> solver_;
   std::function<std::unique_ptr<HierarchySolver>()> make_solver_;  ///< A new instance of the configured solver.
-  bool blend_level_switches_ = true;  ///< `level_switches: blend` (default) or `instant`.
+  bool blend_level_switches_ = true;  ///< `level_switches: blend` (default) or `references`; false: `instant`.
+  bool steer_references_ = false;     ///< `level_switches: references` (SolutionBlend::steerReferences).
   SolutionBlend blend_;
   SolverOutput output_;
   Command command_;

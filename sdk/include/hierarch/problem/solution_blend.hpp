@@ -10,7 +10,18 @@
 // feasible as both. Strictness holds before t1 (the outgoing hierarchy) and
 // after t2 (the incoming one); in between the output moves from one strict
 // solution to the other, as GHC's alphas move between strict hierarchies.
+//
+// With `level_switches: references` (intermediate desired values, in the
+// manner of Lee, Mansard & Park, T-RO 2012) the command is instead the new
+// hierarchy's strict solution for steered references
+//   b_i(s) = (1 - s) A_i x_out + s b_i,
+// every task asking at first what it gets under the old hierarchy and at the
+// end its own b_i. A task promoted above others whose b_i the bounds cannot
+// meet no longer takes every direction at once (the blend mixes that
+// solution in from the first step: on K3 the switch to 2▷1▷3 drove the light
+// distal joints to their velocity bound, docs/results.md).
 #include <memory>
+#include <vector>
 
 #include "hierarch/problem/hierarchy_solver.hpp"
 
@@ -24,7 +35,7 @@ class SolutionBlend {
   /// SolverOutput contract). A blend already under way ends at once
   /// (its outgoing solver becomes the spare; a change in the middle of a
   /// blend jumps to the mix's incoming side). May allocate.
-  void start(std::unique_ptr<HierarchySolver> outgoing, double t1, double t2, int n, int num_tasks);
+  void start(std::unique_ptr<HierarchySolver> outgoing, double t1, double t2, int n, const std::vector<Task*>& tasks);
   /// Whether a blend under way started at t1: a second change at the same
   /// instant joins it (the outgoing hierarchy stays the one before both).
   bool startsAt(double t1) const { return active_ && t1 == t1_; }
@@ -45,7 +56,22 @@ class SolutionBlend {
   void mix(const ControlContext& ctx, const std::vector<Task*>& tasks, const std::vector<Constraint*>& constraints,
            SolverOutput& incoming);
 
+
+  /// `level_switches: references`: solves the outgoing hierarchy (its x is
+  /// kept for steerReferences). False, and the blend ends, when it fails or
+  /// the blend is over: the incoming solver then solves the tasks' own b.
+  bool solveOutgoing(const ControlContext& ctx, const std::vector<Task*>& tasks,
+                     const std::vector<Constraint*>& constraints);
+  /// b_i <- (1 - s) A_i x_out + s b_i for every task (the tasks of start()),
+  /// after solveOutgoing; restoreReferences() puts the tasks' own b back.
+  /// Allocation-free.
+  void steerReferences(double time, const std::vector<Task*>& tasks);
+  void restoreReferences(const std::vector<Task*>& tasks);
+  /// QP iterations of the last outgoing solve.
+  int outgoingIterations() const { return out_.iterations; }
+
  private:
+  std::vector<VectorX> own_b_;  // the tasks' own b while steered
   std::unique_ptr<HierarchySolver> outgoing_, spare_;
   SolverOutput out_;
   double t1_ = 0.0, t2_ = 0.0;

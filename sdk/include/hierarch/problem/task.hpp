@@ -90,6 +90,9 @@ class Task {
 
  protected:
   const std::vector<int>& selected() const { return selected_; }
+  // A level switch under `level_switches: references` steers b_ for one
+  // solve and restores it (solution_blend.hpp).
+  friend class SolutionBlend;
   MatrixX A_;
   VectorX b_;
   VectorX error_;
