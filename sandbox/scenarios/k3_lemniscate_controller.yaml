@@ -45,7 +45,23 @@ constraints:
     limit: 2.0
 
 levels: [[posture], [elbow], [end_effector]]
+# Under --solver hqp (GHC, K4's weighted ignore it): each level switch solves
+# the new hierarchy for references steered from what the old one gives
+# (intermediate desired values; docs/config.md "Run-time hierarchy").
+level_switches: references
 solver:
   type: ghc
   ghc:
     regularization: 0.01
+  # Used by --solver hqp (issue 14 part 3, docs/results.md K3): the damped
+  # directions of the second level (the wrist singularity) pulled toward a
+  # joint-velocity damper and handed over to the posture near the rank
+  # threshold; the directions a level does not see damped at 0.2 of its scale
+  # without refinement, so that a torque-saturated top level does not whip
+  # the light distal joints for a residual gain it barely sees (the top
+  # errors stay <= 2.4e-6 m).
+  hqp:
+    singular_velocity_damping: 100
+    singular_handover: 1000
+    regularization: 0.2
+    refinement_steps: 0

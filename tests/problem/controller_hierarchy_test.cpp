@@ -28,6 +28,16 @@ std::unique_ptr<Controller> arm(const std::string& solver, const std::string& ex
 
 const Command& step(Controller& c, double t) { return c.update(c.initialState(), t); }
 
+/// The decision vector x = (qdd, tau, w) of a command.
+VectorX solutionOf(const Controller& c, const Command& cmd) {
+  const VariableLayout& layout = c.layout();
+  VectorX x = VectorX::Zero(layout.size());
+  x.segment(layout.qddOffset(), layout.nv()) = cmd.qdd;
+  x.segment(layout.tauOffset(), layout.numActuated()) = cmd.tau;
+  x.segment(layout.wrenchOffset(), layout.numWrenches()) = cmd.wrenches;
+  return x;
+}
+
 TEST(ControllerHierarchy, GhcRearrangesByCosineAlphasAndReadsThemBack) {
   auto c = arm("ghc");
   const int ee = c->taskIndex("ee"), elbow = c->taskIndex("elbow");
@@ -137,6 +147,71 @@ TEST(ControllerHierarchy, HqpAndTsidBlendALevelSwitchBetweenTheTwoStrictSolution
   }
 }
 
+// level_switches: references. Without an active bound every level's
+// solution is linear in its b, and the tasks' values determine x (the posture
+// has full rank), so the new hierarchy solved for (1 - s) A x_old + s b is the
+// blend (1 - s) x_old + s x_new: the two modes agree, from the old hierarchy's
+// command at the switch to the new one's at its end.
+TEST(ControllerHierarchy, SteeredReferencesAgreeWithTheBlendWithoutActiveBounds) {
+  for (const char* solver : {"hqp", "tsid"}) {
+    SCOPED_TRACE(solver);
+    auto c = arm(solver, "level_switches: references\n"), blend = arm(solver);
+    auto before = arm(solver, "level_switches: instant\n"), after = arm(solver, "level_switches: instant\n");
+    step(*c, 0.0);
+    step(*blend, 0.0);
+    after->setHierarchy({{"ee"}, {"posture"}, {"elbow"}}, 0.0, 0.0);
+    c->setHierarchy({{"ee"}, {"posture"}, {"elbow"}}, 1.0, 1.0);
+    blend->setHierarchy({{"ee"}, {"posture"}, {"elbow"}}, 1.0, 1.0);
+    const VectorX first = step(*c, 1.0).qdd;
+    EXPECT_LE((first - step(*before, 1.0).qdd).norm(), 1e-8 * (1.0 + first.norm()));
+    for (const double t : {1.25, 1.5, 1.9}) {
+      const Command& cmd = step(*c, t);
+      ASSERT_EQ(cmd.status, SolveStatus::Optimal) << cmd.message;
+      EXPECT_LE((cmd.qdd - step(*blend, t).qdd).norm(), 1e-8 * (1.0 + cmd.qdd.norm())) << t;
+      const int posture = c->taskIndex("posture");  // residuals of the tasks' own references
+      EXPECT_NEAR(cmd.tasks[posture].residual,
+                  (c->task("posture").matrix() * solutionOf(*c, cmd) - c->task("posture").vector()).norm(), 1e-12);
+    }
+    const Command& end = step(*c, 2.0);
+    EXPECT_LE((end.qdd - step(*after, 2.0).qdd).norm(), 1e-8 * (1.0 + end.qdd.norm()));
+  }
+}
+
+// Under an active torque bound they differ: the blend mixes in the new
+// hierarchy's solution for the tasks' own b from the first step, the steered
+// references ask the new top level (ee) at first only what the old hierarchy
+// gave it. The top level then meets its steered reference exactly when the
+// bound lets it; the bounds hold throughout and the end is the new hierarchy's.
+TEST(ControllerHierarchy, SteeredReferencesUnderAnActiveBound) {
+  const std::string limits = "  - {name: torques, type: torque-limits, limit: 3}\n";
+  auto c = arm("hqp", "level_switches: references\n", limits), blend = arm("hqp", "", limits);
+  auto before = arm("hqp", "level_switches: instant\n", limits), after = arm("hqp", "level_switches: instant\n", limits);
+  after->setHierarchy({{"ee"}, {"elbow"}, {"posture"}}, 0.0, 0.0);
+  step(*c, 0.0);
+  step(*blend, 0.0);
+  c->setHierarchy({{"ee"}, {"elbow"}, {"posture"}}, 0.0, 1.0);
+  blend->setHierarchy({{"ee"}, {"elbow"}, {"posture"}}, 0.0, 1.0);
+  double largest_difference = 0.0;
+  for (const double t : {0.1, 0.5, 0.9}) {
+    SCOPED_TRACE(t);
+    const Command& cmd = step(*c, t);
+    ASSERT_EQ(cmd.status, SolveStatus::Optimal) << cmd.message;
+    EXPECT_LE(cmd.tau.cwiseAbs().maxCoeff(), 3.0 + 1e-9);
+    const VectorX x = solutionOf(*c, cmd), old_x = solutionOf(*before, step(*before, t));
+    const double s = 0.5 - 0.5 * std::cos(M_PI * t);
+    const Task& ee = c->task("ee");
+    const VectorX steered = (1.0 - s) * (ee.matrix() * old_x) + s * ee.vector();
+    std::printf("[ t = %.1f ] ee: |A x - b(s)| %.3g, |A x - b| %.3g\n", t, (ee.matrix() * x - steered).norm(),
+                (ee.matrix() * x - ee.vector()).norm());
+    // Measured: 0.611 against 157 at t = 0.1 (the bound binds it more as s grows).
+    if (t == 0.1) EXPECT_LT((ee.matrix() * x - steered).norm(), 0.05 * (ee.matrix() * x - ee.vector()).norm());
+    largest_difference = std::max(largest_difference, (cmd.qdd - step(*blend, t).qdd).norm());
+  }
+  EXPECT_GT(largest_difference, 1e-3);
+  const Command& end = step(*c, 1.0);
+  EXPECT_LE((end.qdd - step(*after, 1.0).qdd).norm(), 1e-8 * (1.0 + end.qdd.norm()));
+}
+
 TEST(ControllerHierarchy, HqpBlendsADeletionAndAnInsertion) {
   auto c = arm("hqp"), with = arm("hqp", "level_switches: instant\n"), without = arm("hqp", "level_switches: instant\n");
   without->deleteTask("elbow", 0.0, 0.0);
@@ -225,7 +300,7 @@ TEST(ControllerHierarchy, LevelSwitchesOptionIsChecked) {
     FAIL() << "no error";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("level_switches"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("'blend' or 'instant'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'blend', 'references' or 'instant'"), std::string::npos) << e.what();
   }
 }
 

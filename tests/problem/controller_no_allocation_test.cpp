@@ -3,6 +3,9 @@
 // (contacts, friction cones, CoP), including a failing (invalid) state.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+
 #include "hierarch/model.hpp"
 #include "hierarch/problem/controller.hpp"
 #include "support/allocation_counter.hpp"
@@ -84,9 +87,13 @@ TEST(ControllerNoAllocation, RunTimeHierarchyRampsInEverySolver) {
 // hqp and tsid blend a level switch with a second solver instance,
 // configured by setHierarchy: its very first update does not allocate either.
 TEST(ControllerNoAllocation, BlendedLevelSwitchFromItsFirstUpdate) {
-  for (const char* solver : {"hqp", "tsid"}) {
-    SCOPED_TRACE(solver);
-    auto controller = Controller::fromFile(std::string(HIERARCH_CONFIGS_DIR) + "/kuka_lwr4.yaml", {solver, ""});
+  const std::string path = std::string(HIERARCH_CONFIGS_DIR) + "/kuka_lwr4.yaml";
+  std::ifstream in(path);
+  const std::string yaml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const char* solver : {"hqp", "tsid"}) for (const char* mode : {"blend", "references"}) {
+    SCOPED_TRACE(std::string(solver) + ", level_switches: " + mode);
+    auto controller =
+        Controller::fromConfig(ConfigNode::loadString(yaml + "\nlevel_switches: " + mode + "\n", path), {solver, ""});
     RobotState state = controller->initialState();
     controller->update(state, 0.0);
     controller->update(state, 0.001);

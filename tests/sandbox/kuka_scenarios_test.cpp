@@ -153,16 +153,30 @@ TEST(KukaK3, StrictPriorityHqpFixedTargets) {
 
 // Issue 14 part 3: HQP's singularity-robust damping (on by default) removes
 // the chatter of K3's second level, which sees a direction with a singular
-// value of 1e-5..1e-4 of its largest (docs/results.md, K3). Integrated jerk,
-// measured on the 40 s runs of 2026-12-22: fixed targets 6.10e7 without the
-// damping, 8.67e4 with it; lemniscate 3.57e7 and 1.11e5. On today's 60 s
-// runs (blended level switches): 9.83e4 and 2.81e5. The bound leaves room
-// for the simulator and the wrist swing, not for the chatter.
-TEST(KukaK3, HqpJerkWithSingularDamping) {
+// value of 1e-5..1e-4 of its largest (docs/results.md, K3): with HQP's
+// defaults (blended solutions at the switches) the 60 s fixed-target run
+// measured 9.83e4 (6.10e7 without the damping on the former 40 s run). The
+// bound leaves room for the simulator and the wrist swing, not the chatter.
+TEST(KukaK3, HqpJerkWithSingularDampingAtTheDefaults) {
+  const RunResult r =
+      run("k3_ghc_vs_hqp", "hqp", {"controller.solver.hqp={}", "controller.level_switches=blend"});
+  EXPECT_EQ(r.failed_steps, 0) << r.first_failure;
+  EXPECT_LT(r.metrics.integrated_jerk_total, 1e6);
+}
+
+// Issue 14 part 3's target: HQP's integrated jerk <= 3x GHC's on K3, with the
+// scenarios' HQP options (steered references at the switches, damped
+// directions pulled toward a velocity damper and handed over near the rank
+// threshold; docs/results.md K3). Measured: fixed targets 153 vs 69.5,
+// lemniscate 1080 vs 638 (before: 9.83e4 and 2.81e5).
+TEST(KukaK3, HqpJerkWithinThreeTimesGhcs) {
   for (const char* s : {"k3_ghc_vs_hqp", "k3_lemniscate"}) {
-    const RunResult r = run(s, "hqp");
-    EXPECT_EQ(r.failed_steps, 0) << s << ": " << r.first_failure;
-    EXPECT_LT(r.metrics.integrated_jerk_total, 1e6) << s;
+    SCOPED_TRACE(s);
+    const RunResult ghc = run(s, "ghc");
+    const RunResult hqp = run(s, "hqp");
+    expectLimits(hqp);
+    EXPECT_GT(ghc.metrics.integrated_jerk_total, 0.0);
+    EXPECT_LE(hqp.metrics.integrated_jerk_total, 3.0 * ghc.metrics.integrated_jerk_total);
   }
 }
 

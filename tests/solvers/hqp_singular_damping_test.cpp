@@ -17,6 +17,7 @@
 #include <random>
 #include <sstream>
 
+#include "../../solvers/hqp/damped_direction_reference.hpp"
 #include "../../solvers/hqp/singular_value_filter.hpp"
 #include "hierarch/config/config_node.hpp"
 #include "hierarch/problem/controller.hpp"
@@ -165,6 +166,102 @@ TEST(HqpSingularDamping, AWellConditionedLevelIsExact) {
 TEST(HqpSingularDamping, OptionsAreChecked) {
   EXPECT_THROW(straightArm("singular_damping: -1"), ConfigError);
   EXPECT_THROW(straightArm("singular_threshold: 0"), ConfigError);
+}
+
+// --- Where the damped directions are pulled (damped_direction_reference.hpp) --
+
+TEST(DampedDirectionReference, HandOverWeightIsContinuousAndMonotone) {
+  using solvers::handOverWeight;
+  EXPECT_EQ(handOverWeight(0.5e-7, 1e-7, 1000.0), 1.0);
+  EXPECT_EQ(handOverWeight(1e-7, 1e-7, 1000.0), 1.0);
+  EXPECT_EQ(handOverWeight(1e-4, 1e-7, 1000.0), 0.0);
+  EXPECT_NEAR(handOverWeight(std::sqrt(1e-7 * 1e-4), 1e-7, 1000.0), 0.5, 1e-12);  // the middle in log
+  EXPECT_EQ(handOverWeight(1e-8, 1e-7, 0.0), 0.0);                                  // off
+  double previous = 1.0;
+  for (double s = 1e-7; s < 2e-4; s *= 1.01) {
+    const double w = handOverWeight(s, 1e-7, 1000.0);
+    EXPECT_LE(w, previous + 1e-15);
+    EXPECT_LE(previous - w, 0.02) << s;  // 1 % steps in s: no jump
+    previous = w;
+  }
+}
+
+TEST(DampedDirectionReference, VelocityDampingCoordinateIsTheLeastSquaresOnTheAccelerationRows) {
+  // x = [qdd (3), tau (2)]; u moves qdd and tau; the coordinate c brings
+  // qdd + c u_q closest to -kv v.
+  VectorX u(5), x(5), v(3);
+  u << 0.6, 0.0, 0.0, 0.8, 0.0;
+  x << 1.0, 2.0, 3.0, 4.0, 5.0;
+  v << 0.5, 0.0, 0.0;
+  const double c = solvers::velocityDampingCoordinate(u, x, v, 0, 10.0);
+  EXPECT_NEAR(1.0 + c * 0.6, -5.0, 1e-12);  // the one acceleration u moves reaches -kv v exactly
+  u << 0.0, 0.0, 0.0, 1.0, 0.0;               // moves no acceleration: no pull
+  EXPECT_EQ(solvers::velocityDampingCoordinate(u, x, v, 0, 10.0), 0.0);
+}
+
+// The straight arm moving its elbow (joint 4) at 0.5 rad/s: the direction the
+// end effector sees weakly is mostly joint 4's. Without a reference the damped
+// level leaves it undamped; with singular_velocity_damping it follows -kv v.
+TEST(HqpSingularDamping, DampedDirectionsFollowAVelocityDamper) {
+  auto keep = straightArm("");
+  auto damper = straightArm("singular_velocity_damping: 50");
+  RobotState s = keep->initialState();
+  s.q.setZero();
+  s.q[3] = 1e-5;
+  s.v.setZero();
+  s.v[3] = 0.5;
+  const Command& a = keep->update(s, 0.0);
+  const Command& b = damper->update(s, 0.0);
+  ASSERT_EQ(a.status, SolveStatus::Optimal) << a.message;
+  ASSERT_EQ(b.status, SolveStatus::Optimal) << b.message;
+  std::printf("[ straight arm ] joint 4 qdd: no reference %.4g, velocity damper %.4g (-kv v = -25)\n", a.qdd[3], b.qdd[3]);
+  // Measured: -2.71 without a reference, -21.6 with the damper (the damped
+  // direction is mostly, not only, joint 4's: the pull is its least squares).
+  EXPECT_GT(std::abs(a.qdd[3] + 25.0), 15.0);
+  EXPECT_NEAR(b.qdd[3], -25.0, 5.0);
+}
+
+// As the arm straightens through the rank threshold the weak direction passes
+// from the end effector's level to the posture's (target joint 4 at 0.5 rad:
+// it asks for 15 rad/s^2 there). Without the hand-over the command jumps when
+// it does; with it the damped direction has moved to the posture's wish first.
+TEST(HqpSingularDamping, HandOverMakesTheRankDropContinuous) {
+  auto arm = [](const std::string& options) {
+    const std::string yaml = "robot: {urdf: " + test::projectModel("kuka_lwr4") + ", base: fixed}\n"
+                             "tasks:\n"
+                             "  - {name: ee, type: cartesian, frame: lwr_ee, mode: position, target: [0.1, 0.0, 1.5], kp: 30, kd: 20}\n"
+                             "  - {name: posture, type: posture, target: [0, 0, 0, 0.5, 0, 0, 0], kp: 30, kd: 20}\n"
+                             "constraints:\n  - {name: dynamics, type: equation-of-motion}\n"
+                             "levels: [[ee], [posture]]\n"
+                             "solver: {type: hqp, hqp: {" + options + "}}\n";
+    return Controller::fromConfig(ConfigNode::loadString(yaml, "straight_arm.yaml"));
+  };
+  auto largestStep = [](Controller& c) {
+    double largest = 0.0;
+    VectorX previous;
+    for (double bend = 1e-5; bend > 1e-11; bend *= 0.9) {
+      const Command& d = solveBent(c, bend);
+      EXPECT_EQ(d.status, SolveStatus::Optimal) << d.message;
+      if (previous.size()) largest = std::max(largest, (d.qdd - previous).cwiseAbs().maxCoeff());
+      previous = d.qdd;
+    }
+    return largest;
+  };
+  auto jump = arm(""), handover = arm("singular_handover: 1000");
+  const double without = largestStep(*jump), with = largestStep(*handover);
+  std::printf("[ straight arm ] largest change of qdd between neighbouring bends: %.3g without, %.3g with the hand-over\n",
+              without, with);
+  // Measured: 8.33 without, 3.00 with (what is left: the hand-over weights the
+  // singular value, the elimination decides the rank on its pivots).
+  EXPECT_GT(without, 5.0);
+  EXPECT_LT(with, 0.5 * without);
+}
+
+TEST(HqpSingularDamping, ReferenceOptionsAreChecked) {
+  EXPECT_THROW(straightArm("singular_velocity_damping: -1"), ConfigError);
+  EXPECT_THROW(straightArm("singular_handover: 0.5"), ConfigError);
+  EXPECT_THROW(straightArm("singular_handover: .inf"), ConfigError);
+  EXPECT_NO_THROW(straightArm("singular_velocity_damping: 0, singular_handover: 0"));
 }
 
 // `trace: FILE`: a header and one line per level and step, with the singular
