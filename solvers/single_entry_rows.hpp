@@ -52,6 +52,10 @@ class SingleEntryRows {
 
   int numRows() const { return rows_; }
   int numDense() const { return static_cast<int>(dense_.size()); }
+  /// Row i's single nonzero: its column (negative when row i has none or
+  /// several) and its value (meaningful for a column >= 0 only).
+  int column(int i) const { return column_[i]; }
+  double value(int i) const { return value_[i]; }
 
   /// out = A Z (A: the analysed rows, m x n; Z: n x r; out: m x r).
   void multiply(const Eigen::Ref<const MatrixX>& A, const Eigen::Ref<const MatrixX>& Z, Eigen::Ref<MatrixX> out) {

@@ -56,6 +56,7 @@
 #include "../max_abs_entry.hpp"
 #include "../full_rank_least_squares.hpp"
 #include "../row_space_elimination.hpp"
+#include "../selection_least_squares.hpp"
 #include "../single_entry_rows.hpp"
 #include "momentum_rate_saturation.hpp"
 #include "hierarch/model/centroidal.hpp"
@@ -136,6 +137,7 @@ class TsidSolver final : public HierarchySolver {
     coordinates_ = VectorX::Zero(ny_);
     inverse_ = MatrixX::Zero(ny_, ny_);
     reflectors_.reserve(ny_, std::min(max_rows, ny_));
+    selection_.reserve(ny_, ny_);
     configured_ = !stages_.empty() || mode_ != Distribution::None;
     if (mode_ != Distribution::None) {
       // Which constraint declares each contact (its enabled() is read every solve).
@@ -276,6 +278,13 @@ class TsidSolver final : public HierarchySolver {
     // A last stage of full column rank (a posture's rows over the directions
     // left): its least squares by QR, the same solution (full_rank_least_squares.hpp).
     if (!basis_needed && m >= r) {
+      // A posture's rows (a selection of y's coordinates, scaled alike): by
+      // the normal equations on the few coordinates left out (selection_least_squares.hpp).
+      auto u = coordinates_.head(r);
+      if (!identity && selection_.solve(stage_rows_, Zr, B_.topLeftCorner(m, r), c_.head(m), tol, u)) {
+        y_.noalias() += Zr * u;
+        return c0 + r;
+      }
       if (solvers::solveFullRankLeastSquares(B_.block(0, 0, m, r), c_.head(m), tol, inverse_, scratch_)) {
         y_.noalias() += Zr * c_.head(r);
         return c0 + r;
@@ -653,6 +662,7 @@ class TsidSolver final : public HierarchySolver {
   solvers::RowSpaceReflectors reflectors_;  // of the current stage (step())
   VectorX coordinates_;
   MatrixX inverse_;  // the last stage's R^-1 (full_rank_least_squares.hpp)
+  solvers::SelectionLeastSquares selection_;  // the last stage as a posture (selection_least_squares.hpp)
 };
 
 }  // namespace
