@@ -7,13 +7,15 @@
 # its proximal refinement (regularization, refinement_steps: smoother, no
 # longer exact under active bounds; see k1_hqp_options.yaml for its cost on
 # K1), and the former diagnostics (regularization 0.01, rank_tolerance 0.1)
-# with the damping off. k3_controller.yaml has no `hqp:` block: `{}` is HQP's
-# defaults.
+# with the damping off. Each grid value replaces k3_controller.yaml's `hqp:`
+# block (since 2026-12-22's second session it has one): `{}` is HQP's
+# defaults; the level switches are blended as the table of results.md was
+# measured (k3_controller.yaml now says `references`; the cases set `blend`).
 # Run:  build/bin/hierarch sandbox sweep sandbox/sweeps/k3_hqp_diagnostics.yaml
 scenario: ../scenarios/k3_ghc_vs_hqp.yaml
 cases:
-  - {controller.solver.type: hqp}
-  - {controller.solver.type: hqp, controller.constraints.2.limit: 200}   # |tau| <= 200 instead of 2
+  - {controller.solver.type: hqp, controller.level_switches: blend}
+  - {controller.solver.type: hqp, controller.level_switches: blend, controller.constraints.2.limit: 200}   # |tau| <= 200 instead of 2
 grid:
   controller.solver.hqp:
     - {singular_damping: 0}
