@@ -12,7 +12,8 @@
 #    asks for after a push of velocity v is kd v / omega^2, 0.71 v s against
 #    0.35 v s here, the capture point itself being v / omega = 0.23 v s away);
 #  * a centroidal angular-momentum task that damps (-2 L) one level below the
-#    CoM: in the CoM's level hqp let the stance collapse within 0.25 s;
+#    CoM: in the CoM's level hqp let the stance collapse within 0.25 s (under
+#    weighted: weight 1e-2, below);
 #  * contact bounds that leave room: friction pyramids at mu 0.5 (Bullet's
 #    effective mu is 0.8 x 1.0 = 0.8), CoP rectangles 1 cm inside the soles,
 #    a minimum normal force on each foot.
@@ -42,7 +43,15 @@ tasks:
     selection: [0, 0, 0, 1, 1, 1]
     kp: 0
     kd: 2
-    weight: 1                  # --solver weighted (tsid: its distribution's angular_momentum_gain)
+    # --solver weighted (tsid: its distribution's angular_momentum_gain). In
+    # weighted's single QP this damping also acts on every motion that carries
+    # angular momentum, the posture's return among them (the torso pitching
+    # about the hips): at weight 1 against the posture's 1e-3 the stance did
+    # not come back between pushes and drifted (docs/results.md, H5); at 1e-2
+    # the posture is back within 1.5 s. hqp and tsid scale a level's rows by
+    # sqrt(weight) with relative tolerances, so a level of one task is not
+    # changed by it; ghc reads the weights of wrench tasks only.
+    weight: 1.0e-2
 
 constraints:
   - name: dynamics
