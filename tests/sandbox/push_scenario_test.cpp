@@ -96,10 +96,8 @@ TEST(PushScenario, H5FirstPushesAreSurvivedAndAppliedAsTheirImpulse) {
 // Issue 14's target on H5's controller (h5_controller.yaml: the bent-knee
 // stance, LIP gains, angular-momentum damping, contact margins): a 4 N s push
 // (the target) in each of the 8 directions, one every 2 s, each survived under
-// tsid (no fall, no failed step, no sole slip over 1 cm). H2(a)'s controller,
-// which H5 used before, fails the lateral and backward ones (first failure at
-// 2.84 N s alone, 1.98 N s in the staircase: docs/results.md, H5).
-TEST(PushScenario, H5ControllerSurvivesTheTargetImpulseInEveryDirection) {
+// `solver` (no fall, no failed step, no sole slip over 1 cm).
+void expectTargetImpulseSurvivedInEveryDirection(const std::string& solver) {
   std::string list = "{frame: chest_link, duration: 0.1, judge: {window: 2.0, max_slip: 0.01, fall_height: 0.8}, list: [";
   const double pi = std::acos(-1.0);
   for (int k = 0; k < 8; ++k) {
@@ -110,6 +108,7 @@ TEST(PushScenario, H5ControllerSurvivesTheTargetImpulseInEveryDirection) {
   }
   ScenarioOverrides overrides;
   overrides.scenario.push_back(parseOverrideAssignment("scenario.pushes=" + list + "]}", "test"));
+  overrides.controller.push_back(parseOverrideAssignment("controller.solver.type=" + solver, "test"));
   const RunResult r = test::runShippedScenario("h5_pushes", 17.0, overrides);
   const RunMetrics& m = r.metrics;
   EXPECT_EQ(m.pushes_judged, 8);
@@ -119,6 +118,48 @@ TEST(PushScenario, H5ControllerSurvivesTheTargetImpulseInEveryDirection) {
   ASSERT_EQ(m.push_largest_survived.size(), 8u);
   for (int sector = 0; sector < 8; ++sector)  // the list prints 6 decimals: 4 N s to 2e-7
     EXPECT_NEAR(m.push_largest_survived[sector], 4.0, 1e-6) << "sector " << sector;
+}
+
+// tsid. H2(a)'s controller, which H5 used before, fails the lateral and
+// backward ones (first failure at 2.84 N s alone, 1.98 N s in the staircase:
+// docs/results.md, H5).
+TEST(PushScenario, H5ControllerSurvivesTheTargetImpulseInEveryDirection) {
+  expectTargetImpulseSurvivedInEveryDirection("tsid");
+}
+
+// weighted (from the nominal stance this list is survived also with the
+// angular-momentum task at its former weight 1: what failed the 600-s run was
+// the drift of the stance over many pushes, tested below).
+TEST(PushScenario, H5ControllerSurvivesTheTargetImpulseInEveryDirectionUnderWeighted) {
+  expectTargetImpulseSurvivedInEveryDirection("weighted");
+}
+
+// Under weighted the stance comes back between H5's pushes: just before each
+// of the pushes 2-4 (and at the end) the posture and the CoM are back at
+// their targets. With the angular-momentum task at weight 1 its damping held
+// back the posture's return in the single QP (posture error 0.064, 0.119,
+// 0.155, 0.157 rad there, CoM 1.9-3.4 mm, growing to 0.4-1.7 rad and 4 cm
+// over the 600-s run, which fell at 4.32 N s); at 1e-2: 0.002-0.004 rad,
+// 0.2 mm (docs/results.md, H5).
+TEST(PushScenario, H5StanceComesBackBetweenPushesUnderWeighted) {
+  ScenarioOverrides overrides;
+  overrides.controller.push_back(parseOverrideAssignment("controller.solver.type=weighted", "test"));
+  const RunResult r = test::runShippedScenario("h5_pushes", 9.0, overrides);
+  EXPECT_EQ(r.metrics.pushes_survived, 4);
+  EXPECT_EQ(r.failed_steps, 0) << r.first_failure;
+  const LogTable log = LogTable::read(r.log_csv);
+  const int time = log.column("time"), posture = log.column("err_posture"), com = log.column("err_com");
+  ASSERT_GE(posture, 0);
+  ASSERT_GE(com, 0);
+  int checked = 0;
+  for (int row = 0; row < log.numRows(); ++row) {
+    const double t = log.at(row, time);
+    if (t < 2.0 || std::abs(std::fmod(t, 2.0) - 0.999) > 1e-4) continue;  // 1 ms before t = 3, 5, 7, 9 s
+    EXPECT_LT(log.at(row, posture), 0.02) << "t = " << t;
+    EXPECT_LT(log.at(row, com), 1e-3) << "t = " << t;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 4);
 }
 
 }  // namespace
