@@ -49,8 +49,8 @@ tasks:
     # about the hips): at weight 1 against the posture's 1e-3 the stance did
     # not come back between pushes and drifted (docs/results.md, H5); at 1e-2
     # the posture is back within 1.5 s. hqp and tsid scale a level's rows by
-    # sqrt(weight) with relative tolerances, so a level of one task is not
-    # changed by it; ghc reads the weights of wrench tasks only.
+    # sqrt(weight) with relative tolerances, so a level of one task is
+    # changed by it only to rounding; ghc reads the weights of wrench tasks only.
     weight: 1.0e-2
 
 constraints:
