@@ -48,7 +48,7 @@ tasks:
     # angular momentum, the posture's return among them (the torso pitching
     # about the hips): at weight 1 against the posture's 1e-3 the stance did
     # not come back between pushes and drifted (docs/results.md, H5); at 1e-2
-    # the posture is back within 1.5 s. hqp and tsid scale a level's rows by
+    # it is back before the next push. hqp and tsid scale a level's rows by
     # sqrt(weight) with relative tolerances, so a level of one task is
     # changed by it only to rounding; ghc reads the weights of wrench tasks only.
     weight: 1.0e-2
