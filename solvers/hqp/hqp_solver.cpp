@@ -64,25 +64,13 @@ int severity(SolveStatus s) {
   }
 }
 
-// One QP of a level over n variables: the level's free directions, then
-// padding variables (H diagonal, no constraint: they stay at 0).
-struct LevelQp {
+struct LevelRows {
+  std::vector<int> tasks;
+  int rows = 0;
   QpProblem problem;
   QpResult result;
   std::unique_ptr<QpBackend> qp;
   VectorX g0, z, damping;  // refinement: the level's own g, the previous z, the damping added to H's diagonal
-};
-
-// A level's rows and its two QPs, both sized in configure() (solve() does not
-// allocate): `exact` for the free directions the level has when every level
-// above has full rank (the usual case: no padding variable for the backend to
-// carry), `padded` for any other count (up to cap_). The free directions are
-// never fewer than `exact`'s (a rank can only fall short of the rows).
-struct LevelRows {
-  std::vector<int> tasks;
-  int rows = 0;
-  LevelQp exact, padded;
-  LevelQp& sizedFor(int r) { return r == exact.problem.numVariables() ? exact : padded; }
 };
 
 class HqpSolver final : public HierarchySolver {
@@ -138,18 +126,18 @@ class HqpSolver final : public HierarchySolver {
     int max_rows = std::max(n_eq_, 1);
     levels_.clear();
     levels_.resize(priorities.numLevels());
-    int nominal = cap_;  // the free directions left when every level has full rank
     for (int l = 0; l < priorities.numLevels(); ++l) {
       LevelRows& level = levels_[l];
       level.tasks = priorities.levels[l];
       level.rows = 0;
       for (const int t : level.tasks) level.rows += tasks[t]->dimension();
       max_rows = std::max(max_rows, level.rows);
-      configureLevel(level, nominal);
-      nominal = std::max(nominal - level.rows, 0);
+      level.qp = make_qp_();
+      sizeLevel(level, cap_);
     }
     least_norm_.tasks.clear();
-    configureLevel(least_norm_, nominal);
+    least_norm_.qp = make_qp_();
+    sizeLevel(least_norm_, cap_);
     filter_.reserve(max_rows, cap_);
     pull_.reserve(max_rows);
     u_ = VectorX::Zero(nx_);
@@ -222,9 +210,8 @@ class HqpSolver final : public HierarchySolver {
       const int rank = solvers::eliminateRowSpace(AZ_.block(0, 0, m, r), Z_.block(0, c0, nx_, r), rank_tolerance_ * scale, perm_, work_);
       for (int i = 0; i < m; ++i) work_[i] = res_[perm_[i]];
       res_.head(m) = work_.head(m);
-      LevelQp& qp = level.sizedFor(r);
-      if (r > qp.problem.numVariables()) sizeLevel(qp, r);  // only if the hard equalities lost rank
-      QpProblem& p = qp.problem;
+      if (r > level.problem.numVariables()) sizeLevel(level, r);  // only if the hard equalities lost rank
+      QpProblem& p = level.problem;
       const int n = p.numVariables();
       const auto L = AZ_.block(0, 0, m, rank);
       p.H.setZero();
@@ -241,15 +228,15 @@ class HqpSolver final : public HierarchySolver {
       // the level's largest row-space column norm sqrt(scale_h / 2).
       const double s_ref = std::sqrt(0.5 * scale_h);
       sr_damping_ = filter_.apply(L, p.H.topLeftCorner(rank, rank), singular_threshold_ * s_ref, singular_damping_ * s_ref);
-      qp.damping.setZero();
-      qp.damping.segment(rank, r - rank).setConstant(regularization_ * scale_h);
-      p.H.diagonal().segment(rank, r - rank) = qp.damping.segment(rank, r - rank);
+      level.damping.setZero();
+      level.damping.segment(rank, r - rank).setConstant(regularization_ * scale_h);
+      p.H.diagonal().segment(rank, r - rank) = level.damping.segment(rank, r - rank);
       p.H.diagonal().tail(n - r).setConstant(scale_h);  // padding variables: stay at 0
       p.g.setZero();
       p.g.head(rank).noalias() = 2.0 * L.transpose() * res_.head(m);
       pullDampedDirections(l, c0, rank, rank_tolerance_ * scale, ctx, tasks, p);
       out.failed_level = static_cast<int>(l);
-      if (!solveLevel(qp, r, rank, scale_h, out, worst)) return;
+      if (!solveLevel(level, r, rank, scale_h, out, worst)) return;
       if (trace_.on())
         trace_.levelDone(static_cast<int>(l), m, r, rank, seen_damped_, refinements_, sr_damping_, refused_levels_, Ain_, lower_, upper_, x_);
       // Lower levels move only in this level's null space: its residual stays.
@@ -322,16 +309,15 @@ class HqpSolver final : public HierarchySolver {
   /// min |x + Z z|^2 over the remaining free directions, under the inequalities.
   bool solveLeastNormLevel(int c0, SolverOutput& out, SolveStatus& worst) {
     const int r = nx_ - c0;
-    LevelQp& qp = least_norm_.sizedFor(r);
-    if (r > qp.problem.numVariables()) sizeLevel(qp, r);
-    QpProblem& p = qp.problem;
+    QpProblem& p = least_norm_.problem;
+    if (r > p.numVariables()) sizeLevel(least_norm_, r);
     const int n = p.numVariables();
     p.H.setZero();
     p.H.diagonal().head(r).setConstant(2.0);
     p.H.diagonal().tail(n - r).setOnes();
     p.g.setZero();
     p.g.head(r).noalias() = 2.0 * Z_.rightCols(r).transpose() * x_;
-    return solveStep(qp, r, out, worst);
+    return solveStep(least_norm_, r, out, worst);
   }
 
   /// A task level's QP (H, g and level.damping set; seen directions first):
@@ -350,7 +336,7 @@ class HqpSolver final : public HierarchySolver {
   ///    whose fixed points are the exact minimisers of f over the feasible set;
   ///    the error contracts by ~D / (D + curvature) per step (1e-9 with the
   ///    default damping). Skipped when D z = 0 (nothing is biased).
-  bool solveLevel(LevelQp& level, int r, int rank, double scale_h, SolverOutput& out, SolveStatus& worst) {
+  bool solveLevel(LevelRows& level, int r, int rank, double scale_h, SolverOutput& out, SolveStatus& worst) {
     QpProblem& p = level.problem;
     level.g0 = p.g;
     setInequalities(level, r);
@@ -394,14 +380,14 @@ class HqpSolver final : public HierarchySolver {
   /// Completes a level's QP over z (H and g set) with the inequality rows on
   /// the free directions Z_.rightCols(r), solves it and moves x by Z z.
   /// Returns false (out failed) when the QP fails.
-  bool solveStep(LevelQp& level, int r, SolverOutput& out, SolveStatus& worst) {
+  bool solveStep(LevelRows& level, int r, SolverOutput& out, SolveStatus& worst) {
     setInequalities(level, r);
     const QpStatus status = level.qp->solve(level.problem, level.result);
     return finishStep(level, r, status, out, worst);
   }
 
   /// The inequality rows of a level's QP on the free directions Z_.rightCols(r).
-  void setInequalities(LevelQp& level, int r) {
+  void setInequalities(LevelRows& level, int r) {
     QpProblem& p = level.problem;
     const int n = p.numVariables();
     auto Zr = Z_.rightCols(r);
@@ -432,7 +418,7 @@ class HqpSolver final : public HierarchySolver {
   }
 
   /// Reports the status of a level's QP and moves x by Z z (false: out failed).
-  bool finishStep(LevelQp& level, int r, QpStatus status, SolverOutput& out, SolveStatus& worst) {
+  bool finishStep(LevelRows& level, int r, QpStatus status, SolverOutput& out, SolveStatus& worst) {
     const QpProblem& p = level.problem;
     auto Zr = Z_.rightCols(r);
     // The bounds were clamped above so that z = 0 is feasible: an `infeasible`
@@ -465,15 +451,7 @@ class HqpSolver final : public HierarchySolver {
     return true;
   }
 
-  /// Both QPs of a level: `exact` for `nominal` free directions, `padded` for cap_.
-  void configureLevel(LevelRows& level, int nominal) {
-    level.exact.qp = make_qp_();
-    sizeLevel(level.exact, nominal);
-    level.padded.qp = make_qp_();
-    sizeLevel(level.padded, cap_);
-  }
-
-  void sizeLevel(LevelQp& level, int n) {
+  void sizeLevel(LevelRows& level, int n) {
     level.problem.resize(n, 0, n_in_);
     level.result.x = VectorX::Zero(n);
     level.result.message.reserve(256);
