@@ -11,7 +11,7 @@
 // a dual feasible start of the Goldfarb-Idnani iterations, which add the
 // violated constraints (and drop others on the way) as from any such start.
 // When H or A changed, H is refactorised and Q1, R rebuilt from the working
-// set's normals in one pass (Gram-Schmidt, column by column; normals
+// set's normals in one pass (Gram-Schmidt, twice, column by column; normals
 // now dependent are left out) before the same steps.
 #include <cmath>
 #include <cstring>

@@ -11,8 +11,8 @@
 // the first q columns of Q (n x q, orthonormal), and R are kept; with
 // v = L^-1 n_p (a forward substitution on H's profile):
 //   d1 = Q1^T v,  w = v - Q1 d1 (= Q2 d2, |w| = |d2|),  z = L^-T w,
-// and adding the constraint appends w / |w| to Q1 (Gram-Schmidt, repeated
-// when the first pass cancelled, for orthogonality to roundoff) and [d1; |w|] to R. An iteration costs O(n q)
+// and adding the constraint appends w / |w| to Q1 (Gram-Schmidt, done twice
+// for orthogonality to roundoff) and [d1; |w|] to R. An iteration costs O(n q)
 // plus two substitutions with L, instead of the O(n^2) of J's rotations: the
 // working matrix grows with the active constraints, not with n, and a block
 // diagonal H (GHC: one block per task) keeps its substitutions per block.
@@ -221,7 +221,7 @@ void ActiveSetQp::solveUpper(Eigen::VectorXd& w) const {
 }
 
 // v = L^-1 n_p, d1 = Q1^T v into d_.head(q), w = v - Q1 d1 into w_; returns
-// |v| (= |d|). w orthogonal to Q1 to roundoff (projectOut()).
+// |v| (= |d|). Gram-Schmidt twice: w orthogonal to Q1 to roundoff.
 double ActiveSetQp::computeD(int id) {
   solveLower(np_, loadNormal(id, np_));
   return projectOut();
@@ -248,7 +248,7 @@ int ActiveSetQp::loadNormal(int id, Eigen::VectorXd& v) const {
 }
 
 // With v = L^-1 n_p in np_: d1 = Q1^T v into d_.head(q), w = v - Q1 d1 into
-// w_ (Gram-Schmidt, twice when needed: orthogonal to Q1 to roundoff); returns |v|.
+// w_ (Gram-Schmidt twice: orthogonal to Q1 to roundoff); returns |v|.
 double ActiveSetQp::projectOut() {
   const int n = n_, q = q_;
   const auto v = np_.head(n);
@@ -260,16 +260,10 @@ double ActiveSetQp::projectOut() {
     auto Q1 = Q_.topLeftCorner(n, q);
     d1.noalias() = Q1.transpose() * w;
     w.noalias() -= Q1 * d1;
-    // A second pass only when the first cancelled much of v (|w| < |v| / sqrt 2,
-    // the criterion of Daniel, Gragg, Kaufman and Stewart): otherwise w is
-    // orthogonal to Q1 to roundoff already ("twice is enough" needs the second
-    // pass only after cancellation).
-    if (w.squaredNorm() < 0.5 * v_norm * v_norm) {
-      auto again = r_.head(q);  // scratch: r_ is computed from d1 afterwards
-      again.noalias() = Q1.transpose() * w;
-      w.noalias() -= Q1 * again;
-      d1 += again;
-    }
+    auto again = r_.head(q);  // scratch: r_ is computed from d1 afterwards
+    again.noalias() = Q1.transpose() * w;
+    w.noalias() -= Q1 * again;
+    d1 += again;
   }
   return v_norm;
 }
@@ -490,17 +484,9 @@ void ActiveSetQp::solveRTransposed(Eigen::VectorXd& v) const {
   }
 }
 
-// The rows' norms column by column (contiguous reads of the column-major
-// matrices instead of one strided pass per row).
 void ActiveSetQp::computeNorms() {
-  const auto rowNorms = [this](const Eigen::MatrixXd& M, int rows, Eigen::VectorXd& norms) {
-    auto out = norms.head(rows);
-    out.setZero();
-    for (int j = 0; j < n_; ++j) out += M.col(j).head(rows).cwiseAbs2();
-    out = out.cwiseSqrt();
-  };
-  if (n_eq_ > 0) rowNorms(p_->A_eq, n_eq_, norm_eq_);
-  if (n_in_ > 0) rowNorms(p_->A, n_in_, norm_in_);
+  for (int i = 0; i < n_eq_; ++i) norm_eq_(i) = p_->A_eq.row(i).norm();
+  for (int i = 0; i < n_in_; ++i) norm_in_(i) = p_->A.row(i).norm();
 }
 
 QpStatus ActiveSetQp::solve(const QpProblem& problem, QpResult& result) {
