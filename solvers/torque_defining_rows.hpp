@@ -53,6 +53,19 @@ class TorqueDefiningRows {
     return T_.allFinite() && t0_.allFinite();
   }
 
+  /// A row a_q qdd + a_tau tau + a_w w over x written over [qdd | w] with tau
+  /// substituted: out = (a_q, a_w) + a_tau T. Returns a_tau t0, the constant
+  /// that moves to the right-hand side. Allocation-free.
+  template <typename Row, typename Out>
+  double substitute(const Row& row, Out&& out) const {
+    out.head(nv_) = row.head(nv_);
+    out.tail(nw_) = row.tail(nw_);
+    const auto a_tau = row.segment(nv_, na_);
+    if (a_tau.isZero(0.0)) return 0.0;
+    out.noalias() += a_tau * T_;
+    return a_tau.dot(t0_);
+  }
+
   /// Whether equality row r defines a torque (after a successful find()).
   bool defines(int r) const { return defines_[r] != 0; }
   const MatrixX& T() const { return T_; }   ///< na x (nv + nw)

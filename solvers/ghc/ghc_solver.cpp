@@ -379,15 +379,9 @@ class GhcSolver final : public HierarchySolver {
     }
   }
 
-  // One row a_q qdd + a_tau tau + a_w w over x -> (a_q, a_w) + a_tau T over
-  // [qdd | w], and the constant a_tau t0 it moves to the right-hand side.
+  // Row `row` of C over [qdd | w] with tau substituted (TorqueDefiningRows::substitute).
   double substituteRow(const Eigen::MatrixXd& C, int row, Eigen::MatrixXd& out, int out_row) const {
-    out.row(out_row).head(nv_) = C.row(row).head(nv_);
-    out.row(out_row).tail(nw_) = C.row(row).tail(nw_);
-    const auto a_tau = C.row(row).segment(nv_, na_);
-    if (a_tau.isZero(0.0)) return 0.0;
-    out.row(out_row).noalias() += a_tau * torque_rows_.T();
-    return a_tau.dot(torque_rows_.t0());
+    return torque_rows_.substitute(C.row(row), out.row(out_row));
   }
 
   void substituteTorques() {

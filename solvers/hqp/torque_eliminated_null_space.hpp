@@ -78,14 +78,7 @@ class TorqueEliminatedNullSpace {
     int m = 0;
     for (int r = 0; r < static_cast<int>(C.rows()); ++r) {
       if (torque_rows_.defines(r)) continue;
-      Cr_.row(m).head(nv_) = C.row(r).head(nv_);
-      Cr_.row(m).tail(nw_) = C.row(r).tail(nw_);
-      dr_[m] = d[r];
-      const auto a_tau = C.row(r).segment(nv_, na_);
-      if (!a_tau.isZero(0.0)) {
-        Cr_.row(m).noalias() += a_tau * torque_rows_.T();
-        dr_[m] -= a_tau.dot(torque_rows_.t0());
-      }
+      dr_[m] = d[r] - torque_rows_.substitute(C.row(r), Cr_.row(m));
       ++m;
     }
     return m;
