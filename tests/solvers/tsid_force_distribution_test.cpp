@@ -189,6 +189,19 @@ TEST(TsidForceDistribution, MinTorqueNeverIncreasesTheTorqueNorm) {
   EXPECT_LT(mean_ratio, 0.99);  // and strictly lower on average
 }
 
+// Both feet's wrenches [f; m] inside their pyramids |f_x|, |f_y| <= mu f_z,
+// with f_z >= min_fz and the CoP inside |x| <= cop_x, |y| <= cop_y.
+void expectInsideFootBounds(const VectorX& wrenches, double mu, double min_fz, double cop_x, double cop_y) {
+  for (int foot = 0; foot < 2; ++foot) {
+    const auto w = wrenches.segment<6>(6 * foot);
+    EXPECT_GE(w[2], min_fz - 1e-6) << "foot " << foot;
+    EXPECT_LE(std::abs(w[0]), mu * w[2] + 1e-6) << "foot " << foot;
+    EXPECT_LE(std::abs(w[1]), mu * w[2] + 1e-6) << "foot " << foot;
+    EXPECT_LE(std::abs(w[4]), cop_x * w[2] + 1e-6) << "foot " << foot;
+    EXPECT_LE(std::abs(w[3]), cop_y * w[2] + 1e-6) << "foot " << foot;
+  }
+}
+
 // The constrained QP holds |M_x| <= 4, the friction pyramids, f_z >= 0 and the
 // CoPs inside the soles.
 TEST(TsidForceDistribution, MinTorqueBoundsAreHeld) {
@@ -201,15 +214,8 @@ TEST(TsidForceDistribution, MinTorqueBoundsAreHeld) {
     const Command& cmd = c->update(s, 0.0);
     if (cmd.status != SolveStatus::Optimal) continue;
     ++solved;
-    for (int foot = 0; foot < 2; ++foot) {
-      const auto w = cmd.wrenches.segment<6>(6 * foot);
-      EXPECT_LE(std::abs(w[3]), 4.0 + 1e-6);
-      EXPECT_GE(w[2], -1e-6);
-      EXPECT_LE(std::abs(w[0]), w[2] + 1e-6);
-      EXPECT_LE(std::abs(w[1]), w[2] + 1e-6);
-      EXPECT_LE(std::abs(-w[4]), 0.07 * w[2] + 1e-6);
-      EXPECT_LE(std::abs(w[3]), 0.03 * w[2] + 1e-6);
-    }
+    expectInsideFootBounds(cmd.wrenches, 1.0, 0.0, 0.07, 0.03);
+    for (int foot = 0; foot < 2; ++foot) EXPECT_LE(std::abs(cmd.wrenches[6 * foot + 3]), 4.0 + 1e-6) << "foot " << foot;
   }
   EXPECT_GE(solved, 25);
 }
@@ -224,16 +230,7 @@ std::string boundedYaml(const std::string& saturation) {
               "{left_foot: " + box + ", right_foot: " + box + "}");
 }
 
-void expectInsideTheBounds(const VectorX& wrenches) {
-  for (int foot = 0; foot < 2; ++foot) {
-    const auto w = wrenches.segment<6>(6 * foot);
-    EXPECT_GE(w[2], 5.0 - 1e-6) << "foot " << foot;
-    EXPECT_LE(std::abs(w[0]), 0.5 * w[2] + 1e-6) << "foot " << foot;
-    EXPECT_LE(std::abs(w[1]), 0.5 * w[2] + 1e-6) << "foot " << foot;
-    EXPECT_LE(std::abs(w[4]), 0.06 * w[2] + 1e-6) << "foot " << foot;
-    EXPECT_LE(std::abs(w[3]), 0.02 * w[2] + 1e-6) << "foot " << foot;
-  }
-}
+void expectInsideTheBounds(const VectorX& wrenches) { expectInsideFootBounds(wrenches, 0.5, 5.0, 0.06, 0.02); }
 
 // Within reach the saturation changes nothing: where the bounded min-torque
 // distribution solves, the saturated one gives the same total wrench (to the
