@@ -31,9 +31,7 @@ class SingularValueFilter {
     W_ = MatrixX::Zero(std::max(rows, 1), std::max(seen, 1));
     V_ = MatrixX::Zero(std::max(seen, 1), std::max(seen, 1));
     T_inv_ = MatrixX::Zero(std::max(seen, 1), std::max(seen, 1));
-    damped_index_.assign(std::max(seen, 1), 0);
-    damped_lambda2_.assign(std::max(seen, 1), 0.0);
-    damped_sigma_.assign(std::max(seen, 1), 0.0);
+    damped_.reserve(std::max(seen, 1));
   }
 
   /// Adds 2 sum_i lambda_i^2 v_i v_i^T to H_seen (k x k, the level's seen
@@ -42,7 +40,7 @@ class SingularValueFilter {
   template <typename LBlock, typename HBlock>
   double apply(const LBlock& L, HBlock H_seen, double eps, double lambda_max) {
     const int m = static_cast<int>(L.rows()), k = static_cast<int>(L.cols());
-    damped_ = 0;
+    damped_.clear();
     if (k == 0 || !(lambda_max > 0.0) || !(eps > 0.0)) return 0.0;
     if (W_.rows() < m || W_.cols() < k) reserve(std::max(m, int(W_.rows())), std::max(k, int(W_.cols())));  // never in a configured run
     if (smallestSingularValueBound(L) >= eps) return 0.0;
@@ -55,12 +53,10 @@ class SingularValueFilter {
     for (int i = 0; i < k; ++i) {
       const double s = W.col(i).norm();
       if (s >= eps) continue;
-      damped_index_[damped_] = i;
       const double ratio = s / eps;
       const double lambda2 = lambda_max * lambda_max * (1.0 - ratio * ratio);
       H_seen.noalias() += (2.0 * lambda2) * V.col(i) * V.col(i).transpose();
-      damped_sigma_[damped_] = s;
-      damped_lambda2_[damped_++] = lambda2;
+      damped_.push_back({i, s, lambda2});  // within the reserved capacity
       largest = std::max(largest, lambda2);
     }
     return largest;
@@ -68,10 +64,10 @@ class SingularValueFilter {
 
   /// The directions the last apply() damped: how many, each one's v_i (the
   /// first k entries are the seen coordinates), lambda_i^2 and s_i.
-  int damped() const { return damped_; }
-  auto dampedDirection(int j) const { return V_.col(damped_index_[j]); }
-  double dampedLambda2(int j) const { return damped_lambda2_[j]; }
-  double dampedSingularValue(int j) const { return damped_sigma_[j]; }
+  int damped() const { return static_cast<int>(damped_.size()); }
+  auto dampedDirection(int j) const { return V_.col(damped_[j].column); }
+  double dampedLambda2(int j) const { return damped_[j].lambda2; }
+  double dampedSingularValue(int j) const { return damped_[j].sigma; }
 
  private:
   /// 1 / |T^-1|_F <= s_min(T) <= s_min(L), T the lower-triangular top k x k of L.
@@ -127,9 +123,12 @@ class SingularValueFilter {
   static constexpr int kMaxSweeps = 30;
   static constexpr double kOrthogonality = 1e-15;
   MatrixX W_, V_, T_inv_;
-  int damped_ = 0;
-  std::vector<int> damped_index_;
-  std::vector<double> damped_lambda2_, damped_sigma_;
+  struct Damped {
+    int column;      // of V
+    double sigma;    // s_i
+    double lambda2;  // lambda_i^2
+  };
+  std::vector<Damped> damped_;
 };
 
 }  // namespace hierarch::solvers
