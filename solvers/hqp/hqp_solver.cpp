@@ -169,7 +169,9 @@ class HqpSolver final : public HierarchySolver {
       eq += ne, in += ni;
     }
     analyseInequalityRows();
-    Z_.setIdentity();
+    // Z_ = I unless the torque elimination writes it (it writes the columns
+    // used from then on, the null space of the hard rows).
+    if (n_eq_ == 0 || !eliminate_torques_) Z_.setIdentity();
     x_.setZero();
     if (trace_.on()) trace_.nextStep(ctx.time, ctx.dt);
     int c0 = 0;  // Z_.rightCols(nx_ - c0) spans the current feasible directions
