@@ -43,6 +43,7 @@
 #include "../max_abs_entry.hpp"
 #include "../row_space_elimination.hpp"
 #include "../single_entry_rows.hpp"
+#include "level_point_check.hpp"
 #include "level_trace.hpp"
 #include "damped_direction_reference.hpp"
 #include "singular_value_filter.hpp"
@@ -113,6 +114,7 @@ class HqpSolver final : public HierarchySolver {
     lower_ = VectorX::Zero(n_in_);
     upper_ = VectorX::Zero(n_in_);
     ain_x_ = VectorX::Zero(n_in_);
+    level_az_ = VectorX::Zero(n_in_);
     ain_norm_ = VectorX::Zero(n_in_);
     ain_rows_.reserve(n_in_, nx_, nx_);
     Z_ = MatrixX::Identity(nx_, nx_);
@@ -441,7 +443,7 @@ class HqpSolver final : public HierarchySolver {
     // least-norm level whose z = 0 was outside a bound by more than the 1e-7
     // that setInequalities() forgives: the backend should have said
     // infeasible.)
-    if (!level.result.x.allFinite() || qpConstraintViolation(p, level.result.x) > kAcceptedViolation) {
+    if (!level.result.x.allFinite() || solvers::violatesBeyond(p, level.result.x, kAcceptedViolation, level_az_)) {
       ++refused_levels_;
       return true;
     }
@@ -499,7 +501,7 @@ class HqpSolver final : public HierarchySolver {
   // Damping of a level's seen directions when their curvature is too small for
   // the backend's Cholesky (relative to the level's scale; see solveLevel()).
   static constexpr double kSeenDamping = 1e-12;
-  // Largest scaled violation (qpConstraintViolation) of a level QP's result that is accepted.
+  // Largest scaled violation (qpConstraintViolation, level_point_check.hpp) of a level QP's result that is accepted.
   static constexpr double kAcceptedViolation = 1e-4;
   double regularization_ = 1e-9, rank_tolerance_ = 1e-7;
   int refinement_steps_ = 3;
@@ -523,6 +525,7 @@ class HqpSolver final : public HierarchySolver {
   std::vector<LevelRows> levels_;
   MatrixX C_, Ain_, Z_, A_, AZ_;
   VectorX d_, lower_, upper_, ain_x_, ain_norm_, x_, b_, res_, work_;
+  VectorX level_az_;  // a level QP's A z (the check of its point, finishStep())
   solvers::SingleEntryRows ain_rows_, level_rows_;  // the structure of A_in's rows (per solve) and of a level's
   std::vector<int> perm_;
 };
