@@ -183,24 +183,30 @@ double qpObjective(const QpProblem& p, const Eigen::VectorXd& x) {
   return value;
 }
 
+// A constraint's norm |n| is read only when its violation could raise the
+// maximum: scaled(v, |n|, b) <= v / max(1, |b|), so a satisfied constraint
+// (v = 0) or one below the worst so far needs no norm (the strided row norms
+// were most of the cost). The value is the same as with every norm computed.
 double qpConstraintViolation(const QpProblem& p, const Eigen::VectorXd& x) {
   double worst = 0.0;
-  const auto scaled = [](double violation, double normal, double rhs) {
-    return violation / std::max(1.0, normal + std::abs(rhs));
+  const auto consider = [&worst](double violation, double rhs, auto&& normal) {
+    if (!(violation / std::max(1.0, std::abs(rhs)) > worst)) return;
+    worst = std::max(worst, violation / std::max(1.0, normal() + std::abs(rhs)));
   };
   for (Eigen::Index i = 0; i < p.b_eq.size(); ++i) {
     const double ax = p.A_eq.row(i).dot(x);
-    worst = std::max(worst, scaled(std::abs(ax - p.b_eq(i)), p.A_eq.row(i).norm(), p.b_eq(i)));
+    consider(std::abs(ax - p.b_eq(i)), p.b_eq(i), [&] { return p.A_eq.row(i).norm(); });
   }
   for (Eigen::Index i = 0; i < p.l.size(); ++i) {
     const double ax = p.A.row(i).dot(x);
-    const double norm = p.A.row(i).norm();
-    if (std::isfinite(p.l(i))) worst = std::max(worst, scaled(std::max(0.0, p.l(i) - ax), norm, p.l(i)));
-    if (std::isfinite(p.u(i))) worst = std::max(worst, scaled(std::max(0.0, ax - p.u(i)), norm, p.u(i)));
+    const auto norm = [&] { return p.A.row(i).norm(); };
+    if (std::isfinite(p.l(i))) consider(std::max(0.0, p.l(i) - ax), p.l(i), norm);
+    if (std::isfinite(p.u(i))) consider(std::max(0.0, ax - p.u(i)), p.u(i), norm);
   }
+  const auto unit = [] { return 1.0; };
   for (Eigen::Index j = 0; j < p.lb.size() && j < x.size(); ++j) {
-    if (std::isfinite(p.lb(j))) worst = std::max(worst, scaled(std::max(0.0, p.lb(j) - x(j)), 1.0, p.lb(j)));
-    if (std::isfinite(p.ub(j))) worst = std::max(worst, scaled(std::max(0.0, x(j) - p.ub(j)), 1.0, p.ub(j)));
+    if (std::isfinite(p.lb(j))) consider(std::max(0.0, p.lb(j) - x(j)), p.lb(j), unit);
+    if (std::isfinite(p.ub(j))) consider(std::max(0.0, x(j) - p.ub(j)), p.ub(j), unit);
   }
   return worst;
 }
