@@ -49,6 +49,7 @@ add_library(hierarch SHARED
   src/qp/active_set_qp.cpp
   src/qp/active_set_factorisation.cpp
   src/qp/active_set_hotstart.cpp
+  src/qp/active_set_null_space_check.cpp
   src/qp/active_set_refinement.cpp
   src/qp/builtin_qp_backends.cpp
   src/qp/qp_options_reader.cpp

@@ -161,6 +161,60 @@ TEST(ActiveSetQpHotstart, HotAgainAfterALongRunOfMovingMatrices) {
   EXPECT_EQ(pair.hot.startCounts().fallbacks, 0);
 }
 
+// Working sets that nearly fill the variables (as on HQP's levels with active
+// bounds): with H and A moving, the kept working set is checked on its null
+// space first; its point must be the cold solve's, and with the check off the
+// same (the rebuild in the H^-1 metric). Every other period only the vectors
+// move (HQP's refinement steps): the null-space factors are reused.
+const test::RandomQpSpec kNearlyFull[] = {spec(30, 0, 60, false, 0.95), spec(20, 2, 40, true, 0.95),
+                                          spec(40, 5, 80, false, 0.95)};
+
+TEST(ActiveSetQpHotstart, NullSpaceCheckEqualsColdWhenTheWorkingSetNearlyFillsTheVariables) {
+  std::mt19937 rng(41);
+  for (const test::RandomQpSpec& s : kNearlyFull) {
+    QpProblem p = test::randomKnownQp(rng, s).problem;
+    Pair pair, without;
+    without.hot.null_space_check = false;
+    for (int k = 0; k < 40; ++k) {
+      pair.solveBoth(p, "nearly full", k);
+      without.solveBoth(p, "nearly full, no check", k);
+      ASSERT_EQ(pair.cold_result.status, QpStatus::Optimal) << k;
+      EXPECT_LE(relativeDifference(pair.hot_result.x, without.hot_result.x), 1e-9) << s.n << " problem " << k;
+      perturb(p, rng, 1e-3, k % 2 == 0 ? 1e-3 : 0.0);
+    }
+    const ActiveSetQp::StartCounts& c = pair.hot.startCounts();
+    EXPECT_GE(c.null_space, 30) << s.n << ": the check should take most of the hot starts";
+    EXPECT_GE(c.refactorised, 19) << s.n;
+    EXPECT_EQ(c.fallbacks, 0) << s.n;
+    EXPECT_EQ(without.hot.startCounts().null_space, 0) << s.n;
+  }
+}
+
+// The same with large moves of g (the kept working set is often no longer
+// optimal: the check refuses it and the dual iterations go on from it).
+TEST(ActiveSetQpHotstart, NullSpaceCheckRefusesAWorkingSetThatIsNoLongerOptimal) {
+  std::mt19937 rng(42);
+  long refused = 0, taken = 0;
+  for (const test::RandomQpSpec& s : kNearlyFull) {
+    const QpProblem base = test::randomKnownQp(rng, s).problem;
+    Pair pair;
+    QpProblem p = base;
+    for (int k = 0; k < 20; ++k) {
+      perturb(p, rng, 1e-3, 1e-3);
+      QpProblem moved = p;
+      for (int j = 0; j < moved.numVariables(); ++j) moved.g(j) += 0.3 * std::normal_distribution<double>(0.0, 1.0)(rng);
+      pair.solveBoth(moved, "nearly full, large moves", k);
+      ASSERT_EQ(pair.cold_result.status, QpStatus::Optimal) << k;
+    }
+    const ActiveSetQp::StartCounts& c = pair.hot.startCounts();
+    refused += c.null_space_refused;
+    taken += c.null_space;
+    EXPECT_EQ(c.fallbacks, 0) << s.n;
+  }
+  EXPECT_GE(refused, 10);
+  EXPECT_GE(taken, 10);
+}
+
 // A completely different problem of the same sizes: the kept working set is
 // wrong (and may be dependent in the new A), the answer is not.
 TEST(ActiveSetQpHotstart, EqualsColdOnUnrelatedProblemsOfTheSameSizes) {

@@ -84,11 +84,12 @@ TEST(QpNoAllocation, IterationLimitAndColdStartsToo) {
 // The hotstart paths: for each size, a sequence of neighbours with the same
 // matrices (hot), with H and A moved (refactorised), an infeasible one (the
 // hotstart falls back to the cold solve), with dense and profile (diagonal H)
-// factorisations; all after reserve().
+// factorisations, and working sets that nearly fill the variables (the
+// null-space check takes them); all after reserve().
 TEST(QpNoAllocation, HotstartPathsDoNotAllocate) {
   std::mt19937 rng(23);
   std::vector<Case> sequence;
-  const int sizes[][3] = {{300, 30, 150}, {100, 18, 76}, {40, 4, 40}};
+  const int sizes[][4] = {{300, 30, 150, 50}, {100, 18, 76, 50}, {40, 4, 40, 50}, {40, 0, 80, 95}};  // % active
   for (const auto& s : sizes) {
     for (bool diagonal : {false, true}) {
       test::RandomQpSpec spec;
@@ -96,6 +97,7 @@ TEST(QpNoAllocation, HotstartPathsDoNotAllocate) {
       spec.n_eq = s[1];
       spec.n_in = s[2];
       spec.diagonal_hessian = diagonal;
+      spec.active_fraction = 0.01 * s[3];
       Case c{test::randomKnownQp(rng, spec).problem, QpResult(), QpStatus::Optimal};
       for (int k = 0; k < 4; ++k) {
         sequence.push_back(c);
@@ -129,6 +131,7 @@ TEST(QpNoAllocation, HotstartPathsDoNotAllocate) {
   EXPECT_GE(qp.startCounts().hot, 6 * 4);
   EXPECT_GE(qp.startCounts().refactorised, 6);
   EXPECT_GE(qp.startCounts().fallbacks, 6);
+  EXPECT_GE(qp.startCounts().null_space, 2);
 }
 
 // A bigger problem than reserved still solves (it reserves, once).

@@ -32,24 +32,48 @@ bool ActiveSetQp::solveHot(QpResult& result, QpStatus& status) {
   if (same_matrices_) {
     ++counts_.hot;
     changed_streak_ = 0;
-    if (++hot_since_rebuild_ >= active_set::kRebuildPeriod) {
+    if (null_space_current_ && checkOnNullSpace(result, status)) return true;
+    if (!range_current_ || ++hot_since_rebuild_ >= active_set::kRebuildPeriod) {
       hot_since_rebuild_ = 0;
-      rebuildWorkingSet();
+      rebuildWorkingSet();  // (U_ is current: the matrices are those it was factorised from)
     }
   } else {
     ++counts_.refactorised;
     ++changed_streak_;
     hot_since_rebuild_ = 0;
     kept_copy_ = false;
+    null_space_current_ = false;
     if (!factorise()) return false;
     computeNorms();
     if (changed_streak_ < active_set::kCopyStreak || changed_streak_ % active_set::kCopyStreak == 0) keepMatrices();
+    if (null_space_check && nullSpaceCheckIsCheaper()) {
+      null_space_current_ = factoriseOnNullSpace();
+      if (null_space_current_ && checkOnNullSpace(result, status)) {
+        range_current_ = false;
+        return true;
+      }
+    }
     rebuildWorkingSet();
   }
+  range_current_ = true;
+  null_space_current_ = false;  // the dual iterations change the working set
   refreshWorkingSet();
   pointFromWorkingSet();
   status = iterate(result);
   return status == QpStatus::Optimal && equalitiesHold();
+}
+
+// The null-space check's point (active_set_null_space_check.cpp); on failure
+// the working set's flags are cleared for the rebuild.
+bool ActiveSetQp::checkOnNullSpace(QpResult& result, QpStatus& status) {
+  if (solveOnNullSpace(result)) {
+    ++counts_.null_space;
+    status = QpStatus::Optimal;
+    return true;
+  }
+  ++counts_.null_space_refused;
+  for (int k = 0; k < q_; ++k) is_active_[active_[k]] = 0;
+  return false;
 }
 
 // Bitwise: the kept factors are those of these very matrices. (A relative

@@ -137,6 +137,11 @@ void ActiveSetQp::reserve(int n, int n_eq, int n_in) {
   H_kept_.setZero(n, n);
   A_eq_kept_.setZero(n_eq, n);
   A_kept_.setZero(n_in, n);
+  W_.setZero(n, n);
+  Q2_.setZero(n, n);
+  Hr_.setZero(n, n);
+  beta_.setZero(n);
+  r_diag_.setZero(n);
   kept_ = false;
   q_ = 0;
 }
@@ -545,6 +550,8 @@ QpStatus ActiveSetQp::solveCold(QpResult& result) {
   hot_since_rebuild_ = 0;
   kept_ = false;
   kept_copy_ = false;
+  range_current_ = true;
+  null_space_current_ = false;
   if (!factorise()) {
     x.setZero();
     result.status = QpStatus::InvalidInput;

@@ -62,12 +62,22 @@ class ActiveSetQp : public QpBackend {
   enum class Factorisation { Automatic, Profile, Dense };
   Factorisation factorisation = Factorisation::Automatic;
 
+  /// When H or A changed and the kept working set nearly fills the variables
+  /// (a cost model: q near n), the kept working set is first checked on its
+  /// null space (Householder QR of its normals, the reduced Hessian): its
+  /// point is taken when it is optimal (every multiplier of an inequality
+  /// >= 0, every other constraint satisfied), else the hotstart goes on as
+  /// without the check. docs/qp.md, "Hotstart".
+  bool null_space_check = true;
+
   /// How the solves started, since construction (diagnostics, tests, benchmarks).
   struct StartCounts {
     long cold = 0;          ///< From scratch (nothing kept, warm_start off, or sizes changed).
     long hot = 0;           ///< From the kept factors, H and A unchanged.
     long refactorised = 0;  ///< From the kept working set, H or A changed.
     long fallbacks = 0;     ///< Hot or refactorised starts that failed and were solved cold.
+    long null_space = 0;    ///< Hot or refactorised starts taken by the null-space check.
+    long null_space_refused = 0;  ///< Null-space checks whose point was not optimal (the hotstart went on).
   };
   const StartCounts& startCounts() const { return counts_; }
 
@@ -125,6 +135,15 @@ class ActiveSetQp : public QpBackend {
   void pointFromWorkingSet();
   bool equalitiesHold() const;
 
+  // Null-space check of the kept working set (active_set_null_space_check.cpp).
+  bool nullSpaceCheckIsCheaper() const;
+  bool factoriseOnNullSpace();
+  template <typename Vector>
+  void applyQ(Vector&& v) const;
+  void applyQTransposed(Eigen::VectorXd& v) const;
+  bool solveOnNullSpace(QpResult& result);
+  bool checkOnNullSpace(QpResult& result, QpStatus& status);
+
   // Final projection onto the working set (active_set_refinement.cpp).
   void profileProduct(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
   void subtractActiveNormals(const Eigen::VectorXd& u, Eigen::VectorXd& v);
@@ -144,12 +163,19 @@ class ActiveSetQp : public QpBackend {
   std::vector<char> active_is_eq_;
   std::vector<char> is_active_;  // Per constraint id: 1 active, 2 waived (see waiveThreshold()).
   std::vector<int> first_;       // Profile of H: first non-zero row of each column.
+  // Null-space check: Householder vectors of N below the diagonal, R above it
+  // (its diagonal in r_diag_), beta_ = 2 / |v|^2; Q2 and the reduced
+  // Hessian's Cholesky factor (lower triangle).
+  Eigen::MatrixXd W_, Q2_, Hr_;
+  Eigen::VectorXd beta_, r_diag_;
 
   // What the hotstart keeps: the matrices U_, Q_, R_ and the working set belong to.
   Eigen::MatrixXd H_kept_, A_eq_kept_, A_kept_;  // Upper triangle of H; A_eq; A.
   bool kept_ = false, kept_bounds_ = false;
   bool same_matrices_ = false;  // this solve's H, A_eq, A are the kept copies (matchesKeptMatrices())
   bool kept_copy_ = false;  // H_kept_ etc. are the matrices U_ was factorised from.
+  bool range_current_ = false;       // Q_, R_ are the working set's factors with the current U_.
+  bool null_space_current_ = false;  // W_ ... Hr_ are the working set's null-space factors, same matrices.
   long changed_streak_ = 0;  // Hotstarts in a row that found H or A changed.
   int kept_n_ = -1, kept_eq_ = -1, kept_in_ = -1;
   long hot_since_rebuild_ = 0;
