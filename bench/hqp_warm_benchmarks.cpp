@@ -6,13 +6,16 @@
 // level (5 levels); torque limits and one-period joint-velocity limits
 // (limit 0.55 rad/s, period 0.02 s, |v| <= 0.5: bounds on q'' that are active
 // at the optimum), and a second case on both feet (planar contacts, friction
-// cones: 50 variables [q'', w]).
+// cones: 50 variables [q'', w]). A third case, `unbounded`, drops the limits:
+// the cascade's eliminations alone (the same states and levels, QPs without
+// inequality rows), the part of `free` that no warm start of the level QPs
+// can remove.
 // A trajectory of 64 neighbouring states (q advanced by v dt, v by a small
 // smooth change, dt 1 ms) is recorded first; each iteration takes the next
 // state, updates the rows untimed and times HierarchySolver::solve alone (the
 // thread's CPU time, reported as the manual time), the level QPs warm from the
 // previous step, as a control loop would. The CPU column is the whole iteration.
-// Names: HqpWarm/humanoid32/{free,feet}. Run:
+// Names: HqpWarm/humanoid32/{free,feet,unbounded}. Run:
 //   taskset -c 1 build/bin/hierarch-bench --benchmark_filter=HqpWarm --benchmark_repetitions=3
 #include <benchmark/benchmark.h>
 
@@ -34,7 +37,10 @@ double threadCpuSeconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-std::unique_ptr<Controller> warmController(bool feet) {
+enum class WarmCase { Free, Feet, Unbounded };
+
+std::unique_ptr<Controller> warmController(WarmCase which) {
+  const bool feet = which == WarmCase::Feet;
   std::mt19937 rng(2026);
   auto U = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
   const char* frames[] = {"l_hand", "r_hand", "head", "l_forearm"};
@@ -45,9 +51,10 @@ std::unique_ptr<Controller> warmController(bool feet) {
     y << "  - {name: t" << k << ", type: cartesian, frame: " << frames[k] << ", mode: position, target: [" << U(-0.4, 0.4)
       << ", " << U(-0.4, 0.4) << ", " << U(0.3, 1.0) << "], kp: " << U(10, 100) << ", kd: 10}\n";
   y << "  - {name: posture, type: posture, kp: 30, kd: 10}\n"
-    << "constraints:\n  - {name: dynamics, type: equation-of-motion}\n"
-    << "  - {name: torques, type: torque-limits}\n"
-    << "  - {name: velocities, type: joint-velocity-limits, limit: 0.55}\n";
+    << "constraints:\n  - {name: dynamics, type: equation-of-motion}\n";
+  if (which != WarmCase::Unbounded)
+    y << "  - {name: torques, type: torque-limits}\n"
+      << "  - {name: velocities, type: joint-velocity-limits, limit: 0.55}\n";
   if (feet)
     y << "  - {name: lf, type: contact, frame: l_sole, contact_type: planar}\n"
          "  - {name: rf, type: contact, frame: r_sole, contact_type: planar}\n"
@@ -73,8 +80,9 @@ std::vector<RobotState> neighbouringStates(const Controller& c, int count) {
   return states;
 }
 
-void BM_HqpWarm(benchmark::State& st, bool feet) {
-  auto controller = warmController(feet);
+void BM_HqpWarm(benchmark::State& st, WarmCase which) {
+  const bool feet = which == WarmCase::Feet;
+  auto controller = warmController(which);
   Controller& ctl = *controller;
   const std::vector<RobotState> states = neighbouringStates(ctl, 64);
   Data data(ctl.model());
@@ -106,8 +114,12 @@ void BM_HqpWarm(benchmark::State& st, bool feet) {
   st.counters["failures"] = static_cast<double>(failures);
 }
 
-BENCHMARK_CAPTURE(BM_HqpWarm, free, false)->Name("HqpWarm/humanoid32/free")->UseManualTime()->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_HqpWarm, feet, true)->Name("HqpWarm/humanoid32/feet")->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_HqpWarm, free, WarmCase::Free)->Name("HqpWarm/humanoid32/free")->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_HqpWarm, feet, WarmCase::Feet)->Name("HqpWarm/humanoid32/feet")->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_HqpWarm, unbounded, WarmCase::Unbounded)
+    ->Name("HqpWarm/humanoid32/unbounded")
+    ->UseManualTime()
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace hierarch
