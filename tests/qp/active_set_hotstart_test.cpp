@@ -190,6 +190,55 @@ TEST(ActiveSetQpHotstart, NullSpaceCheckEqualsColdWhenTheWorkingSetNearlyFillsTh
   }
 }
 
+// p with `extra` trailing variables no constraint touches and H does not
+// couple (as an HQP level's padding): H_jj = 3, g_j random.
+QpProblem padded(const QpProblem& p, int extra, std::mt19937& rng) {
+  const int n = p.numVariables();
+  QpProblem out;
+  out.resize(n + extra, p.numEqualities(), p.numInequalities());
+  out.H.setZero();
+  out.H.topLeftCorner(n, n) = p.H;
+  out.H.diagonal().tail(extra).setConstant(3.0);
+  out.g.head(n) = p.g;
+  for (int j = n; j < n + extra; ++j) out.g(j) = std::normal_distribution<double>(0.0, 1.0)(rng);
+  out.A_eq.setZero();
+  out.A_eq.leftCols(n) = p.A_eq;
+  out.b_eq = p.b_eq;
+  out.A.setZero();
+  out.A.leftCols(n) = p.A;
+  out.l = p.l;
+  out.u = p.u;
+  if (p.lb.size() == 0) {
+    out.lb.resize(0);
+    out.ub.resize(0);
+  } else {
+    out.lb.head(n) = p.lb;
+    out.ub.head(n) = p.ub;
+    out.lb.tail(extra).setConstant(-kInf);
+    out.ub.tail(extra).setConstant(kInf);
+  }
+  return out;
+}
+
+// Padding variables are solved apart (x_j = -g_j / H_jj): the check works on
+// the coupled ones, with a working set that fills them (no null space left).
+TEST(ActiveSetQpHotstart, NullSpaceCheckSolvesUncoupledTrailingVariablesApart) {
+  std::mt19937 rng(43);
+  for (const test::RandomQpSpec& s : kNearlyFull) {
+    QpProblem p = test::randomKnownQp(rng, s).problem;
+    Pair pair;
+    for (int k = 0; k < 30; ++k) {
+      const QpProblem wide = padded(p, 12, rng);
+      pair.solveBoth(wide, "padded", k);
+      ASSERT_EQ(pair.cold_result.status, QpStatus::Optimal) << k;
+      EXPECT_NEAR(pair.hot_result.x(s.n), -wide.g(s.n) / 3.0, 1e-14) << k;
+      perturb(p, rng, 1e-3, 1e-3);
+    }
+    EXPECT_GE(pair.hot.startCounts().null_space, 20) << s.n;
+    EXPECT_EQ(pair.hot.startCounts().fallbacks, 0) << s.n;
+  }
+}
+
 // The same with large moves of g (the kept working set is often no longer
 // optimal: the check refuses it and the dual iterations go on from it).
 TEST(ActiveSetQpHotstart, NullSpaceCheckRefusesAWorkingSetThatIsNoLongerOptimal) {

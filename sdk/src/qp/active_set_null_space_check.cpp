@@ -25,6 +25,11 @@
 // an HQP cascade whose bounds are active. The factors stay valid while H and
 // A do: a re-solve with only the vectors changed (the HQP refinement steps)
 // costs O(n^2).
+//
+// Trailing variables that no active normal touches and H does not couple to
+// the others (an HQP level's padding variables, kept at zero) are solved
+// apart, x_j = -g_j / H_jj: the check works on the leading `coupled`
+// variables only (coupledVariables()).
 #include <algorithm>
 #include <cmath>
 
@@ -33,28 +38,54 @@
 
 namespace hierarch {
 
-bool ActiveSetQp::nullSpaceCheckIsCheaper() const {
-  const double n = n_, q = q_, k = n - q;
-  const double check = q * q * (n - q / 3.0) + 2.0 * n * q * k + n * n * k + 0.5 * n * k * k;
-  const double rebuild = 0.5 * n * n * q + 2.0 * n * q * q;
-  return q > 0 && check < rebuild;
+// 1 + the last variable an active normal touches or H couples to another.
+int ActiveSetQp::coupledVariables() const {
+  const Eigen::MatrixXd& H = p_->H;
+  for (int j = n_ - 1; j >= 0; --j) {
+    for (int i = 0; i < n_; ++i)
+      if (i != j && H(i, j) != 0.0) return j + 1;
+    for (int c = 0; c < q_; ++c) {
+      const int id = active_[c];
+      const int k = id - n_eq_;
+      if (id < n_eq_) {
+        if (p_->A_eq(id, j) != 0.0) return j + 1;
+      } else if (k < 2 * n_in_) {
+        if (p_->A(k / 2, j) != 0.0) return j + 1;
+      } else if ((k - 2 * n_in_) / 2 == j) {
+        return j + 1;
+      }
+    }
+  }
+  return 0;
 }
 
-// v = Q v (Q = H_0 H_1 ... H_{q-1}), on the first n entries.
+bool ActiveSetQp::nullSpaceCheckIsCheaper() {
+  if (2 * q_ < n_) return false;  // (never cheaper; and coupledVariables() is O(n^2) at worst)
+  coupled_ = coupledVariables();
+  const double n = n_, q = q_, m = coupled_, k = m - q;
+  if (!(q > 0 && k >= 0)) return false;
+  const double check = q * q * (m - q / 3.0) + 2.0 * m * q * k + m * m * k + 0.5 * m * k * k;
+  const double rebuild = 0.5 * n * n * q + 2.0 * n * q * q;
+  return check < rebuild;
+}
+
+// v = Q v (Q = H_0 H_1 ... H_{q-1}), on the first `coupled` entries.
 template <typename Vector>
 void ActiveSetQp::applyQ(Vector&& v) const {
+  const int m = coupled_;
   for (int c = q_ - 1; c >= 0; --c) {
-    const auto h = W_.col(c).segment(c, n_ - c);
-    auto part = v.segment(c, n_ - c);
+    const auto h = W_.col(c).segment(c, m - c);
+    auto part = v.segment(c, m - c);
     part -= (beta_(c) * h.dot(part)) * h;
   }
 }
 
-// v = Q^T v, on the first n entries.
+// v = Q^T v, on the first `coupled` entries.
 void ActiveSetQp::applyQTransposed(Eigen::VectorXd& v) const {
+  const int m = coupled_;
   for (int c = 0; c < q_; ++c) {
-    const auto h = W_.col(c).segment(c, n_ - c);
-    auto part = v.segment(c, n_ - c);
+    const auto h = W_.col(c).segment(c, m - c);
+    auto part = v.segment(c, m - c);
     part -= (beta_(c) * h.dot(part)) * h;
   }
 }
@@ -64,13 +95,13 @@ void ActiveSetQp::applyQTransposed(Eigen::VectorXd& v) const {
 // is now dependent on those before it, a side became infinite, or the reduced
 // Hessian is not positive definite: the rebuild then decides.
 bool ActiveSetQp::factoriseOnNullSpace() {
-  const int n = n_, q = q_, k = n - q;
+  const int n = coupled_, q = q_, k = n - q;  // (the variables after `coupled` are apart)
   for (int c = 0; c < q; ++c) {
     const int id = active_[c];
     if (!std::isfinite(rhs(id))) return false;
     active_is_eq_[c] = isEqualityLike(id) ? 1 : 0;
     loadNormal(id, np_);
-    W_.col(c).head(n) = np_.head(n);
+    W_.col(c).head(n) = np_.head(n);  // (zero after n: coupledVariables())
   }
   for (int c = 0; c < q; ++c) {
     auto v = W_.col(c).segment(c, n - c);
@@ -94,14 +125,15 @@ bool ActiveSetQp::factoriseOnNullSpace() {
     applyQ(Q2_.col(j));
   }
   if (k == 0) return true;
+  const auto H = p_->H.topLeftCorner(n, n);
   // (Column by column: Eigen's matrix-matrix product allocates its blocking buffers.)
   auto Hr = Hr_.topLeftCorner(k, k);
   for (int j = 0; j < k; ++j) {
-    w_.head(n).noalias() = p_->H * Q2_.col(j).head(n);
+    w_.head(n).noalias() = H * Q2_.col(j).head(n);
     Hr.col(j).noalias() = Q2_.topLeftCorner(n, k).transpose() * w_.head(n);
   }
   double max_diag = 0.0;
-  for (int j = 0; j < n; ++j) max_diag = std::max(max_diag, std::abs(p_->H(j, j)));
+  for (int j = 0; j < n_; ++j) max_diag = std::max(max_diag, std::abs(p_->H(j, j)));
   const double min_pivot = active_set::kPivot * max_diag;
   for (int j = 0; j < k; ++j) {
     double d = Hr(j, j) - Hr.row(j).head(j).squaredNorm();
@@ -117,9 +149,10 @@ bool ActiveSetQp::factoriseOnNullSpace() {
 // (this problem's vectors); true, with the solve finished Optimal, when the
 // point is optimal.
 bool ActiveSetQp::solveOnNullSpace(QpResult& result) {
-  const int n = n_, q = q_, k = n - q;
-  const Eigen::MatrixXd& H = p_->H;
+  const int n = coupled_, q = q_, k = n - q;
+  const auto H = p_->H.topLeftCorner(n, n);
   Eigen::VectorXd& x = *x_;
+  for (int j = n; j < n_; ++j) x(j) = -p_->g(j) / p_->H(j, j);  // the variables apart
   // x_p = Q [R^-T b; 0].
   for (int i = 0; i < q; ++i) {
     const double dot = i > 0 ? W_.col(i).head(i).dot(s_.head(i)) : 0.0;
@@ -127,21 +160,21 @@ bool ActiveSetQp::solveOnNullSpace(QpResult& result) {
   }
   s_.segment(q, k).setZero();
   applyQ(s_);
-  x = s_.head(n);
+  x.head(n) = s_.head(n);
   if (k > 0) {
     // y = -(Q2^T H Q2)^-1 Q2^T (H x_p + g), x = x_p + Q2 y.
-    y_.head(n).noalias() = H * x;
-    y_.head(n) += p_->g;
+    y_.head(n).noalias() = H * x.head(n);
+    y_.head(n) += p_->g.head(n);
     applyQTransposed(y_);
     auto y = y_.segment(q, k);
     const auto Hr = Hr_.topLeftCorner(k, k);
     for (int i = 0; i < k; ++i) y(i) = (-y(i) - Hr.row(i).head(i).dot(y.head(i))) / Hr(i, i);
     for (int i = k - 1; i >= 0; --i) y(i) = (y(i) - Hr.col(i).segment(i + 1, k - 1 - i).dot(y.segment(i + 1, k - 1 - i))) / Hr(i, i);
-    x.noalias() += Q2_.topLeftCorner(n, k) * y;
+    x.head(n).noalias() += Q2_.topLeftCorner(n, k) * y;
   }
   // u = R^-1 (Q^T (H x + g)).head(q); inequalities need u >= 0.
-  u_.head(n).noalias() = H * x;
-  u_.head(n) += p_->g;
+  u_.head(n).noalias() = H * x.head(n);
+  u_.head(n) += p_->g.head(n);
   applyQTransposed(u_);
   for (int i = q - 1; i >= 0; --i) {
     const double dot = i + 1 < q ? W_.row(i).segment(i + 1, q - 1 - i).dot(u_.segment(i + 1, q - 1 - i)) : 0.0;

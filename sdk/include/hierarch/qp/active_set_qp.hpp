@@ -136,7 +136,8 @@ class ActiveSetQp : public QpBackend {
   bool equalitiesHold() const;
 
   // Null-space check of the kept working set (active_set_null_space_check.cpp).
-  bool nullSpaceCheckIsCheaper() const;
+  int coupledVariables() const;
+  bool nullSpaceCheckIsCheaper();  // (sets coupled_)
   bool factoriseOnNullSpace();
   template <typename Vector>
   void applyQ(Vector&& v) const;
@@ -168,6 +169,7 @@ class ActiveSetQp : public QpBackend {
   // Hessian's Cholesky factor (lower triangle).
   Eigen::MatrixXd W_, Q2_, Hr_;
   Eigen::VectorXd beta_, r_diag_;
+  int coupled_ = 0;  // the leading variables the check works on (the others are apart)
 
   // What the hotstart keeps: the matrices U_, Q_, R_ and the working set belong to.
   Eigen::MatrixXd H_kept_, A_eq_kept_, A_kept_;  // Upper triangle of H; A_eq; A.
