@@ -239,6 +239,44 @@ TEST(ActiveSetQpHotstart, NullSpaceCheckSolvesUncoupledTrailingVariablesApart) {
   }
 }
 
+// A row fixed (l == u) joins the working set; made one-sided again with the
+// matrices unchanged, its multiplier needs its sign once more: the re-solve on
+// the kept null-space factors reads which rows are equality-like again.
+TEST(ActiveSetQpHotstart, NullSpaceCheckReadsEqualityLikeRowsAgain) {
+  std::mt19937 rng(44);
+  long rechecked = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    QpProblem p = test::randomKnownQp(rng, kNearlyFull[0]).problem;
+    Pair pair;
+    pair.solveBoth(p, "start", trial);
+    int row = -1;  // an inactive row
+    for (int i = 0; i < p.numInequalities() && row < 0; ++i) {
+      const double ax = p.A.row(i).dot(pair.cold_result.x);
+      if (ax > p.l(i) + 0.2 && ax < p.u(i) - 0.2) row = i;
+    }
+    ASSERT_GE(row, 0) << trial;
+    const double value = p.A.row(row).dot(pair.cold_result.x) + (trial % 2 == 0 ? 0.05 : -0.05);
+    const double lower = p.l(row), upper = p.u(row);
+    p.l(row) = p.u(row) = value;
+    for (int k = 0; k < 3; ++k) {  // H and A move: the check factorises with the fixed row
+      perturb(p, rng, 0.0, 1e-4);
+      pair.solveBoth(p, "fixed row", trial);
+    }
+    const long before = pair.hot.startCounts().null_space + pair.hot.startCounts().null_space_refused;
+    p.l(row) = value;  // one-sided again (lower side at the fixed value), the same matrices
+    p.u(row) = kInf;
+    pair.solveBoth(p, "one-sided again", trial);
+    p.l(row) = lower;
+    p.u(row) = upper;
+    pair.solveBoth(p, "as at first", trial);
+    rechecked += pair.hot.startCounts().null_space + pair.hot.startCounts().null_space_refused - before;
+    // (Fixing the row: the kept working set's point violates it, the hotstart ends with an
+    // equality-like row outside the working set and falls back to the cold solve, once.)
+    EXPECT_LE(pair.hot.startCounts().fallbacks, 1) << trial;
+  }
+  EXPECT_GE(rechecked, 6);  // the re-solves did go through the check
+}
+
 // The same with large moves of g (the kept working set is often no longer
 // optimal: the check refuses it and the dual iterations go on from it).
 TEST(ActiveSetQpHotstart, NullSpaceCheckRefusesAWorkingSetThatIsNoLongerOptimal) {

@@ -99,7 +99,6 @@ bool ActiveSetQp::factoriseOnNullSpace() {
   for (int c = 0; c < q; ++c) {
     const int id = active_[c];
     if (!std::isfinite(rhs(id))) return false;
-    active_is_eq_[c] = isEqualityLike(id) ? 1 : 0;
     loadNormal(id, np_);
     W_.col(c).head(n) = np_.head(n);  // (zero after n: coupledVariables())
   }
@@ -152,6 +151,13 @@ bool ActiveSetQp::solveOnNullSpace(QpResult& result) {
   const int n = coupled_, q = q_, k = n - q;
   const auto H = p_->H.topLeftCorner(n, n);
   Eigen::VectorXd& x = *x_;
+  // This problem's sides: one that became infinite ends the check; whether a
+  // row is equality-like (its multiplier free) is read again.
+  for (int c = 0; c < q; ++c) {
+    const int id = active_[c];
+    if (!std::isfinite(rhs(id))) return false;
+    active_is_eq_[c] = isEqualityLike(id) ? 1 : 0;
+  }
   for (int j = n; j < n_; ++j) x(j) = -p_->g(j) / p_->H(j, j);  // the variables apart
   // x_p = Q [R^-T b; 0].
   for (int i = 0; i < q; ++i) {
