@@ -192,6 +192,8 @@ add_dependencies(tsid_force_distribution_test hierarch_plugin_tasks hierarch_plu
 # HQP with the torques eliminated first against the full elimination of the hard rows.
 hierarch_test(hqp_torque_elimination_test solvers/hqp_torque_elimination_test.cpp)
 add_dependencies(hqp_torque_elimination_test hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_hqp)
+hierarch_test(hqp_warm_levels_test solvers/hqp_warm_levels_test.cpp)
+add_dependencies(hqp_warm_levels_test hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_hqp)
 # HQP's singularity-robust damping: the filter and the solver near a singularity.
 hierarch_test(hqp_singular_damping_test solvers/hqp_singular_damping_test.cpp)
 add_dependencies(hqp_singular_damping_test hierarch_plugin_tasks hierarch_plugin_constraints hierarch_plugin_solver_hqp)

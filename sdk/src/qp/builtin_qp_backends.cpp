@@ -14,6 +14,7 @@ void registerBuiltinQpBackends(PluginRegistrar& registrar) {
     readQpOptions(options, backend->options);
     if (options.valid()) {
       backend->warm_start = options.get<bool>("warm_start", backend->warm_start);
+      backend->null_space_check = options.get<bool>("null_space_check", backend->null_space_check);
       options.checkNoUnknownKeys();
     }
     return backend;
