@@ -93,6 +93,29 @@ TEST(PushScenario, H5FirstPushesAreSurvivedAndAppliedAsTheirImpulse) {
   EXPECT_NEAR(largest, scenario.pushes.pushes[3].impulse.norm(), 1e-12);  // the staircase's fourth step
 }
 
+// A push that knocks the robot down, then a small one: the second is not
+// survived, reported as "down since push 1" without a slip (the simulation of
+// a robot on the ground says nothing; H5's long runs diverged there, with
+// slips of 1e28 m in events.csv).
+TEST(PushScenario, PushesAfterAFallAreReportedDownSinceTheFall) {
+  ScenarioOverrides overrides;
+  overrides.scenario.push_back(parseOverrideAssignment(
+      "scenario.pushes={frame: chest_link, duration: 0.1, judge: {window: 2.0, max_slip: 0.01, fall_height: 0.8}, "
+      "list: [{at: 1, impulse: [25, 0, 0]}, {at: 3, impulse: [0.5, 0, 0]}]}",
+      "test"));
+  const RunResult r = test::runShippedScenario("h5_pushes", 5.0, overrides);
+  EXPECT_EQ(r.metrics.pushes_judged, 2);
+  EXPECT_EQ(r.metrics.pushes_survived, 0);
+  std::vector<std::string> pushes;
+  for (const EventRecord& e : r.events)
+    if (e.text.rfind("push ", 0) == 0) pushes.push_back(e.text);
+  ASSERT_EQ(pushes.size(), 2u);
+  EXPECT_NE(pushes[0].find("not survived: fell"), std::string::npos) << pushes[0];
+  EXPECT_NE(pushes[0].find("(slip "), std::string::npos) << pushes[0];
+  EXPECT_NE(pushes[1].find("not survived: down since push 1"), std::string::npos) << pushes[1];
+  EXPECT_EQ(pushes[1].find("slip"), std::string::npos) << pushes[1];
+}
+
 // Issue 14's target on H5's controller (h5_controller.yaml: the bent-knee
 // stance, LIP gains, angular-momentum damping, contact margins): a 4 N s push
 // (the target) in each of the 8 directions, one every 2 s, each survived under

@@ -87,10 +87,20 @@ void PushProbe::closeWindow() {
     smallest_failed_ = size;
   }
   char text[200];
-  std::snprintf(text, sizeof text, "push %d: %.2f N s towards (%.2f, %.2f, %.2f): %s%s%s%s (slip %.4f m)",
-                window_.push + 1, size, p.impulse.x() / std::max(size, 1e-12), p.impulse.y() / std::max(size, 1e-12),
-                p.impulse.z() / std::max(size, 1e-12), ok ? "survived" : "not survived:", fell ? " fell" : "",
-                slipped ? " foot slipped" : "", window_.failed_step ? " failed step" : "", window_.slip);
+  const int n = std::snprintf(text, sizeof text, "push %d: %.2f N s towards (%.2f, %.2f, %.2f): ", window_.push + 1,
+                              size, p.impulse.x() / std::max(size, 1e-12), p.impulse.y() / std::max(size, 1e-12),
+                              p.impulse.z() / std::max(size, 1e-12));
+  const std::size_t at = static_cast<std::size_t>(std::max(n, 0));
+  if (fell && down_since_ >= 0) {
+    // Down since an earlier push: the simulation of a robot on the ground (its
+    // joints whipped at the torque limits) says nothing, and may diverge: no slip.
+    std::snprintf(text + at, sizeof text - at, "not survived: down since push %d", down_since_ + 1);
+  } else {
+    std::snprintf(text + at, sizeof text - at, "%s%s%s%s (slip %.4f m)", ok ? "survived" : "not survived:",
+                  fell ? " fell" : "", slipped ? " foot slipped" : "", window_.failed_step ? " failed step" : "",
+                  window_.slip);
+  }
+  if (fell && down_since_ < 0) down_since_ = window_.push;
   events_.push_back({p.at, text});
   window_.push = -1;
 }

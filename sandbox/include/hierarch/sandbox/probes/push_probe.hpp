@@ -56,6 +56,7 @@ class PushProbe : public Probe {
   bool floating_ = false, first_ = true;
   Window window_;
   int survived_ = 0, judged_ = 0;
+  int down_since_ = -1;  ///< the first push after which the robot was down (fell), -1: none
   std::vector<double> largest_survived_;  ///< per sector
   double smallest_failed_ = std::numeric_limits<double>::quiet_NaN();
   std::vector<EventRecord> events_;
