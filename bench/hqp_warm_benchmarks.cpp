@@ -15,17 +15,16 @@
 // state, updates the rows untimed and times HierarchySolver::solve alone (the
 // thread's CPU time, reported as the manual time), the level QPs warm from the
 // previous step, as a control loop would. The CPU column is the whole iteration.
-// Names: HqpWarm/humanoid32/{free,feet,unbounded}. Run:
+// The stack and the states: tests/solvers/saturated_humanoid_stack.hpp (also
+// hqp_warm_levels_test.cpp's). Names: HqpWarm/humanoid32/{free,feet,unbounded}. Run:
 //   taskset -c 1 build/bin/hierarch-bench --benchmark_filter=HqpWarm --benchmark_repetitions=3
 #include <benchmark/benchmark.h>
 
 #include <time.h>
 
-#include <random>
-#include <sstream>
-
 #include "hierarch/model.hpp"
 #include "hierarch/problem/controller.hpp"
+#include "solvers/saturated_humanoid_stack.hpp"
 
 namespace hierarch {
 namespace {
@@ -37,54 +36,13 @@ double threadCpuSeconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-enum class WarmCase { Free, Feet, Unbounded };
+using test::SaturatedCase;
 
-std::unique_ptr<Controller> warmController(WarmCase which) {
-  const bool feet = which == WarmCase::Feet;
-  std::mt19937 rng(2026);
-  auto U = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
-  const char* frames[] = {"l_hand", "r_hand", "head", "l_forearm"};
-  std::ostringstream y;
-  y << "robot: {urdf: " << HIERARCH_MODELS_DIR << "/humanoid32.urdf, base: floating}\n"
-    << "initial_state: {base_pose: [0, 0, 0.62, 0, 0, 0, 1]}\ncontrol_period: 0.02\ntasks:\n";
-  for (int k = 0; k < 4; ++k)
-    y << "  - {name: t" << k << ", type: cartesian, frame: " << frames[k] << ", mode: position, target: [" << U(-0.4, 0.4)
-      << ", " << U(-0.4, 0.4) << ", " << U(0.3, 1.0) << "], kp: " << U(10, 100) << ", kd: 10}\n";
-  y << "  - {name: posture, type: posture, kp: 30, kd: 10}\n"
-    << "constraints:\n  - {name: dynamics, type: equation-of-motion}\n";
-  if (which != WarmCase::Unbounded)
-    y << "  - {name: torques, type: torque-limits}\n"
-      << "  - {name: velocities, type: joint-velocity-limits, limit: 0.55}\n";
-  if (feet)
-    y << "  - {name: lf, type: contact, frame: l_sole, contact_type: planar}\n"
-         "  - {name: rf, type: contact, frame: r_sole, contact_type: planar}\n"
-         "  - {name: lf_cone, type: friction-cone, contact: lf, mu: 0.5}\n"
-         "  - {name: rf_cone, type: friction-cone, contact: rf, mu: 0.5}\n";
-  y << "levels: [[t0], [t1], [t2], [t3], [posture]]\nsolver: {type: hqp}\n";
-  return Controller::fromConfig(ConfigNode::loadString(y.str(), "hqp_warm.yaml"));
-}
-
-std::vector<RobotState> neighbouringStates(const Controller& c, int count) {
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  RobotState s = c.initialState();
-  for (int k = 7; k < c.model().nq; ++k) s.q[k] += 0.3 * u(rng);
-  for (int k = 0; k < c.model().nv; ++k) s.v[k] = 0.4 * u(rng);
-  const VectorX drift = VectorX::NullaryExpr(c.model().nv, [&] { return 0.05 * u(rng); });
-  std::vector<RobotState> states;
-  for (int i = 0; i < count; ++i) {
-    states.push_back(s);
-    integrate(c.model(), s.q, s.v, 1e-3, s.q);
-    s.v += 1e-3 * drift;
-  }
-  return states;
-}
-
-void BM_HqpWarm(benchmark::State& st, WarmCase which) {
-  const bool feet = which == WarmCase::Feet;
-  auto controller = warmController(which);
+void BM_HqpWarm(benchmark::State& st, SaturatedCase which) {
+  const bool feet = which == SaturatedCase::Feet;
+  auto controller = test::saturatedHumanoid(std::string(HIERARCH_MODELS_DIR) + "/humanoid32.urdf", which);
   Controller& ctl = *controller;
-  const std::vector<RobotState> states = neighbouringStates(ctl, 64);
+  const std::vector<RobotState> states = test::neighbouringStates(ctl, 64);
   Data data(ctl.model());
   std::vector<Task*> tasks;
   std::vector<Constraint*> constraints;
@@ -114,9 +72,9 @@ void BM_HqpWarm(benchmark::State& st, WarmCase which) {
   st.counters["failures"] = static_cast<double>(failures);
 }
 
-BENCHMARK_CAPTURE(BM_HqpWarm, free, WarmCase::Free)->Name("HqpWarm/humanoid32/free")->UseManualTime()->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_HqpWarm, feet, WarmCase::Feet)->Name("HqpWarm/humanoid32/feet")->UseManualTime()->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_HqpWarm, unbounded, WarmCase::Unbounded)
+BENCHMARK_CAPTURE(BM_HqpWarm, free, SaturatedCase::Free)->Name("HqpWarm/humanoid32/free")->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_HqpWarm, feet, SaturatedCase::Feet)->Name("HqpWarm/humanoid32/feet")->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_HqpWarm, unbounded, SaturatedCase::Unbounded)
     ->Name("HqpWarm/humanoid32/unbounded")
     ->UseManualTime()
     ->Unit(benchmark::kMicrosecond);
