@@ -34,6 +34,7 @@ bool ActiveSetQp::factorise() {
   const Eigen::MatrixXd& H = p_->H;
   double max_diag = 0.0;
   for (int j = 0; j < n; ++j) max_diag = std::max(max_diag, std::abs(H(j, j)));
+  min_pivot_ = active_set::kPivot * max_diag;
   if (max_diag == 0.0) return n == 0;
   double profile_work = 0.0, dense_work = 0.0;
   for (int j = 0; j < n; ++j) {
@@ -43,11 +44,10 @@ bool ActiveSetQp::factorise() {
     profile_work += 0.5 * static_cast<double>(j - f) * static_cast<double>(j - f);
     dense_work += 0.5 * static_cast<double>(j) * static_cast<double>(j);
   }
-  const double min_pivot = active_set::kPivot * max_diag;
   bool dense = factorisation == Factorisation::Dense;
   if (factorisation == Factorisation::Automatic)
     dense = dense_work < (n <= kSmall ? kDenseSpeedupSmall : kDenseSpeedup) * profile_work;
-  return dense ? factoriseDense(min_pivot) : factoriseProfile(min_pivot);
+  return dense ? factoriseDense(min_pivot_) : factoriseProfile(min_pivot_);
 }
 
 // Left-looking Cholesky on the profile: a QP whose Hessian is made of

@@ -131,12 +131,9 @@ bool ActiveSetQp::factoriseOnNullSpace() {
     w_.head(n).noalias() = H * Q2_.col(j).head(n);
     Hr.col(j).noalias() = Q2_.topLeftCorner(n, k).transpose() * w_.head(n);
   }
-  double max_diag = 0.0;
-  for (int j = 0; j < n_; ++j) max_diag = std::max(max_diag, std::abs(p_->H(j, j)));
-  const double min_pivot = active_set::kPivot * max_diag;
-  for (int j = 0; j < k; ++j) {
+  for (int j = 0; j < k; ++j) {  // (pivots against factorise()'s threshold on this H)
     double d = Hr(j, j) - Hr.row(j).head(j).squaredNorm();
-    if (!(d > min_pivot)) return false;
+    if (!(d > min_pivot_)) return false;
     d = std::sqrt(d);
     Hr(j, j) = d;
     for (int i = j + 1; i < k; ++i) Hr(i, j) = (Hr(i, j) - Hr.row(i).head(j).dot(Hr.row(j).head(j))) / d;

@@ -164,6 +164,7 @@ class ActiveSetQp : public QpBackend {
   std::vector<char> active_is_eq_;
   std::vector<char> is_active_;  // Per constraint id: 1 active, 2 waived (see waiveThreshold()).
   std::vector<int> first_;       // Profile of H: first non-zero row of each column.
+  double min_pivot_ = 0.0;       // factorise(): the smallest pivot that counts H as positive definite.
   // Null-space check: Householder vectors of N below the diagonal, R above it
   // (its diagonal in r_diag_), beta_ = 2 / |v|^2; Q2 and the reduced
   // Hessian's Cholesky factor (lower triangle).
