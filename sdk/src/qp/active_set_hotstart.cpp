@@ -46,7 +46,7 @@ bool ActiveSetQp::solveHot(QpResult& result, QpStatus& status) {
     if (!factorise()) return false;
     computeNorms();
     if (changed_streak_ < active_set::kCopyStreak || changed_streak_ % active_set::kCopyStreak == 0) keepMatrices();
-    if (null_space_check && nullSpaceCheckIsCheaper()) {
+    if (null_space_check && chooseNullSpaceCheck()) {
       null_space_current_ = factoriseOnNullSpace();
       if (null_space_current_ && checkOnNullSpace(result, status)) {
         range_current_ = false;

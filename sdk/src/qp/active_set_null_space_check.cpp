@@ -21,7 +21,7 @@
 // Work, in multiply-adds: the QR ~ q^2 (n - q/3), Q2 ~ 2 n q (n - q), H Q2
 // ~ n^2 (n - q), the reduced Hessian ~ n (n - q)^2 / 2; against the rebuild's
 // ~ n^2 q / 2 (L^-1 N) + 2 n q^2 (Gram-Schmidt twice). The check is tried when
-// it is the cheaper (nullSpaceCheckIsCheaper()): q near n, as on the levels of
+// it is the cheaper (chooseNullSpaceCheck()): q near n, as on the levels of
 // an HQP cascade whose bounds are active. The factors stay valid while H and
 // A do: a re-solve with only the vectors changed (the HQP refinement steps)
 // costs O(n^2).
@@ -59,7 +59,9 @@ int ActiveSetQp::coupledVariables() const {
   return 0;
 }
 
-bool ActiveSetQp::nullSpaceCheckIsCheaper() {
+// Sets coupled_ (the variables the check would work on); true when the check
+// is cheaper than the rebuild.
+bool ActiveSetQp::chooseNullSpaceCheck() {
   if (2 * q_ < n_) return false;  // (never cheaper; and coupledVariables() is O(n^2) at worst)
   coupled_ = coupledVariables();
   const double n = n_, q = q_, m = coupled_, k = m - q;

@@ -137,7 +137,7 @@ class ActiveSetQp : public QpBackend {
 
   // Null-space check of the kept working set (active_set_null_space_check.cpp).
   int coupledVariables() const;
-  bool nullSpaceCheckIsCheaper();  // (sets coupled_)
+  bool chooseNullSpaceCheck();  // sets coupled_; true when the check is the cheaper
   bool factoriseOnNullSpace();
   template <typename Vector>
   void applyQ(Vector&& v) const;
