@@ -24,6 +24,7 @@ hierarch_pytest(python_frames_and_mimic test_frames_and_mimic.py)
 if(HIERARCH_BUILD_SANDBOX)
   hierarch_pytest(python_sandbox test_sandbox.py)
   hierarch_pytest(python_k1_example test_k1_example.py)
+  hierarch_pytest(python_single_push_limits test_single_push_limits.py)
 endif()
 
 # Allocations of a Python control loop: the counter (tests/support) as a
