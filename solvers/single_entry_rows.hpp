@@ -6,10 +6,16 @@
 // classifies the rows of a block once (analyse()), then forms A Z and A x
 // with a copy for each single-entry row and products for the others: row by
 // row when they are few, else one product of the rows gathered together.
+// Rows with a few nonzeros (2 to kShortEntries: a friction-cone facet or a
+// CoP bound over one contact's wrench) are short: among many dense rows (the
+// gathered product) their rows of A Z are sums of their few scaled rows of Z
+// instead of products over every variable.
 //
 // The single-entry rows' results are bitwise those of the full product (one
 // nonzero term, the others exact zeros); the other rows' to rounding (the
-// order of their sums may differ). Allocation-free after reserve().
+// order of their sums may differ: a short row's terms are summed in column
+// order, the blocked product's kernels split their sums). Allocation-free
+// after reserve().
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -25,9 +31,14 @@ class SingleEntryRows {
   void reserve(int max_rows, int max_cols, int max_directions) {
     column_.assign(std::max(max_rows, 1), 0);
     value_ = VectorX::Zero(std::max(max_rows, 1));
+    count_.assign(std::max(max_rows, 1), 0);
+    entry_column_.assign(static_cast<std::size_t>(std::max(max_rows, 1)) * kShortEntries, 0);
+    entry_value_ = VectorX::Zero(std::max(max_rows, 1) * kShortEntries);
     single_.reserve(std::max(max_rows, 1));
     zero_.reserve(std::max(max_rows, 1));
+    short_.reserve(std::max(max_rows, 1));
     dense_.reserve(std::max(max_rows, 1));
+    long_.reserve(std::max(max_rows, 1));
     gathered_ = MatrixX::Zero(std::max(max_rows, 1), std::max(max_cols, 1));
     product_ = MatrixX::Zero(std::max(max_rows, 1), std::max(max_directions, 1));
   }
@@ -35,23 +46,35 @@ class SingleEntryRows {
   /// Classifies the rows of A (m x n, m and n within reserve()).
   void analyse(const Eigen::Ref<const MatrixX>& A) {
     rows_ = static_cast<int>(A.rows());
-    for (int i = 0; i < rows_; ++i) column_[i] = kZeroRow;
-    for (int j = 0; j < A.cols(); ++j)
+    std::fill(count_.begin(), count_.begin() + rows_, 0);
+    for (int j = 0; j < A.cols(); ++j)  // column-major: the entries of each row in column order
       for (int i = 0; i < rows_; ++i) {
-        if (A(i, j) == 0.0 || column_[i] == kDense) continue;
-        column_[i] = column_[i] == kZeroRow ? j : kDense;
-        value_[i] = A(i, j);
+        if (A(i, j) == 0.0 || count_[i] > kShortEntries) continue;
+        if (count_[i] < kShortEntries) {
+          const int e = i * kShortEntries + count_[i];
+          entry_column_[e] = j;
+          entry_value_[e] = A(i, j);
+        }
+        ++count_[i];
       }
-    single_.clear(), zero_.clear(), dense_.clear();  // all within the reserved capacity
+    single_.clear(), zero_.clear(), short_.clear(), dense_.clear(), long_.clear();  // within the reserved capacity
     for (int i = 0; i < rows_; ++i) {
-      if (column_[i] >= 0) single_.push_back(i);
-      else if (column_[i] == kZeroRow) zero_.push_back(i);
+      const int c = count_[i];
+      column_[i] = c == 0 ? kZeroRow : c == 1 ? entry_column_[i * kShortEntries] : kDense;
+      if (c == 1) value_[i] = entry_value_[i * kShortEntries];
+      if (c == 0) zero_.push_back(i);
+      else if (c == 1) single_.push_back(i);
       else dense_.push_back(i);
+      if (c > kShortEntries) long_.push_back(i);
+      else if (c > 1) short_.push_back(i);
     }
   }
 
   int numRows() const { return rows_; }
+  /// Rows with more than one nonzero (short or not).
   int numDense() const { return static_cast<int>(dense_.size()); }
+  /// Rows with 2 to kShortEntries nonzeros.
+  int numShort() const { return static_cast<int>(short_.size()); }
   /// Row i's single nonzero: its column (negative when row i has none or
   /// several) and its value (meaningful for a column >= 0 only).
   int column(int i) const { return column_[i]; }
@@ -60,7 +83,7 @@ class SingleEntryRows {
   /// out = A Z (A: the analysed rows, m x n; Z: n x r; out: m x r).
   void multiply(const Eigen::Ref<const MatrixX>& A, const Eigen::Ref<const MatrixX>& Z, Eigen::Ref<MatrixX> out) {
     const int r = static_cast<int>(Z.cols()), d = numDense();
-    if (d == rows_ && d > kFewRows) {
+    if (d == rows_ && d > kFewRows && short_.empty()) {
       out.noalias() = A * Z;
       return;
     }
@@ -75,11 +98,24 @@ class SingleEntryRows {
       for (const int i : dense_) out.row(i).noalias() = A.row(i) * Z;
       return;
     }
-    auto G = gathered_.topLeftCorner(d, A.cols());
-    for (int k = 0; k < d; ++k) G.row(k) = A.row(dense_[k]);
-    auto P = product_.topLeftCorner(d, r);
+    // Many rows: the short ones by their few terms, the others gathered.
+    for (int k = 0; k < r; ++k) {
+      const double* z = Z.col(k).data();
+      double* o = out.col(k).data();
+      for (const int i : short_) {
+        const int first = i * kShortEntries, last = first + count_[i];
+        double sum = 0.0;
+        for (int e = first; e < last; ++e) sum += entry_value_[e] * z[entry_column_[e]];
+        o[i] = sum;
+      }
+    }
+    const int g = static_cast<int>(long_.size());
+    if (g == 0) return;
+    auto G = gathered_.topLeftCorner(g, A.cols());
+    for (int k = 0; k < g; ++k) G.row(k) = A.row(long_[k]);
+    auto P = product_.topLeftCorner(g, r);
     P.noalias() = G * Z;
-    for (int k = 0; k < d; ++k) out.row(dense_[k]) = P.row(k);
+    for (int k = 0; k < g; ++k) out.row(long_[k]) = P.row(k);
   }
 
   /// out = A x (A: the analysed rows; x: n entries; out: m entries).
@@ -99,10 +135,16 @@ class SingleEntryRows {
   static constexpr int kDense = -1, kZeroRow = -2;
   // Rows up to this many are multiplied one by one (measured on tsid's 3-row Cartesian stages).
   static constexpr int kFewRows = 6;
+  // A row with at most this many nonzeros is short (a 3-D force's friction facet, a CoP bound).
+  static constexpr int kShortEntries = 4;
   int rows_ = 0;
   std::vector<int> column_;  // the single nonzero's column, kDense or kZeroRow
   VectorX value_;            // the single nonzero (stale for the other rows)
+  std::vector<int> count_;   // nonzeros per row, counted up to kShortEntries + 1
+  std::vector<int> entry_column_;  // row i's first kShortEntries nonzeros: at i * kShortEntries, in column order
+  VectorX entry_value_;
   std::vector<int> single_, zero_, dense_;  // rows with one nonzero, none, more
+  std::vector<int> short_, long_;           // the dense rows split: 2 to kShortEntries nonzeros, more
   MatrixX gathered_, product_;
 };
 

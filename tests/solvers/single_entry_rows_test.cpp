@@ -69,6 +69,48 @@ TEST(SingleEntryRows, ProductsEqualThePlainOnes) {
   }
 }
 
+// Rows of 2 to 4 nonzeros (friction facets, CoP bounds) among many dense
+// rows: their rows of A Z are sums of their terms, equal to the product's to
+// rounding; mixed with single-entry, zero and long rows, and the
+// classification counted.
+TEST(SingleEntryRows, ShortRowsAreSumsOfTheirTerms) {
+  std::mt19937 rng(15);
+  std::normal_distribution<double> g(0.0, 1.0);
+  SingleEntryRows rows;
+  rows.reserve(80, 82, 70);
+  int many = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int m = 8 + static_cast<int>(rng() % 60), n = 10 + static_cast<int>(rng() % 73), r = 1 + static_cast<int>(rng() % 40);
+    MatrixX A = MatrixX::Zero(m, n);
+    int shorts = 0, longs = 0;
+    for (int i = 0; i < m; ++i) {
+      const int kind = static_cast<int>(rng() % 6);  // 0 zero, 1 single, 2-4 short, 5 long
+      const int entries = kind == 5 ? n : kind;
+      for (int e = 0; e < entries; ++e) A(i, kind == 5 ? e : static_cast<int>(rng() % n)) = g(rng);
+      const int count = static_cast<int>((A.row(i).array() != 0.0).count());
+      shorts += count >= 2 && count <= 4, longs += count > 4;
+    }
+    const MatrixX Z = randomMatrix(n, r, rng);
+    const VectorX x = randomMatrix(n, 1, rng);
+    rows.analyse(A);
+    EXPECT_EQ(rows.numShort(), shorts);
+    EXPECT_EQ(rows.numDense(), shorts + longs);
+    many += rows.numDense() > 6 && shorts > 0;
+    MatrixX AZ = MatrixX::Constant(m, r, 7.0);
+    VectorX Ax = VectorX::Constant(m, 7.0);
+    rows.multiply(A, Z, AZ);
+    rows.multiply(A, x, Ax);
+    const MatrixX AZ_ref = A * Z;
+    const VectorX Ax_ref = A * x;
+    for (int i = 0; i < m; ++i) {
+      const double scale = A.row(i).cwiseAbs().sum() * Z.cwiseAbs().maxCoeff();
+      EXPECT_LE((AZ.row(i) - AZ_ref.row(i)).cwiseAbs().maxCoeff(), 4e-16 * scale) << "row " << i;
+      EXPECT_LE(std::abs(Ax[i] - Ax_ref[i]), 4e-16 * A.row(i).cwiseAbs().sum() * x.cwiseAbs().maxCoeff()) << "row " << i;
+    }
+  }
+  EXPECT_GT(many, 20);  // the short rows' own path (more than kFewRows dense rows), not the per-row products
+}
+
 // On blocks of a bigger matrix, as the solvers call it (outer strides).
 TEST(SingleEntryRows, WorksOnBlocksAndDoesNotAllocate) {
   std::mt19937 rng(14);
@@ -78,6 +120,7 @@ TEST(SingleEntryRows, WorksOnBlocksAndDoesNotAllocate) {
   VectorX x = randomMatrix(70, 1, rng), ax = VectorX::Zero(40);
   for (const int dense : {0, 4, 20, 32}) {
     A.topRows(32) = mixedRows(32, 70, dense, rng);
+    for (int i = 0; i < dense / 2; ++i) A.row(i).tail(66).setZero();  // short rows among the dense ones
     test::startCountingAllocations();
     rows.analyse(A.topRows(32));
     rows.multiply(A.topRows(32), Z.rightCols(25), out.topLeftCorner(32, 25));
