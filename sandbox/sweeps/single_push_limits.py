@@ -22,7 +22,10 @@ writes OUT/limits.json; every trial's run stays in OUT/<solver>/<direction>/<k>.
   sandbox/sweeps/single_push_limits.py [--scenario sandbox/scenarios/h5_pushes.yaml]
       [--solvers tsid,hqp,weighted,ghc] [--directions +x,-x,...] [--range 0.5 8.0]
       [--steps 6] [--at 1.0] [--duration 3.0] [--jobs 2] [--hierarch build/bin/hierarch]
-      [--out sandbox-out/single_push_limits]
+      [--out sandbox-out/single_push_limits] [--set PATH=VALUE ...]
+
+--set is passed to every trial (`hierarch sandbox run --set`: a variant of the
+scenario or its controller, e.g. --set controller.tasks.2.weight=1).
 
 docs/results.md (H5, "Single-push limits") gives the command and its table.
 """
@@ -53,6 +56,8 @@ def trial(args, solver, direction, size, index):
                "--set", "scenario.pushes.list=[{at: %r, impulse: [%.17g, %.17g, 0]}]" % (args.at, impulse[0], impulse[1])]
     if args.has_random:
         command += ["--set", "scenario.pushes.random.start=%r" % (args.duration + 1.0)]
+    for assignment in args.set:
+        command += ["--set", assignment]
     done = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     metrics_path = os.path.join(out, "metrics.json")
     if not os.path.exists(metrics_path):
@@ -108,6 +113,9 @@ def parse(argv):
     p.add_argument("--jobs", type=int, default=2)
     p.add_argument("--hierarch", default=os.path.join(ROOT, "build", "bin", "hierarch"))
     p.add_argument("--out", default=os.path.join(ROOT, "sandbox-out", "single_push_limits"))
+    p.add_argument("--set", action="append", default=[], metavar="PATH=VALUE",
+                   help="passed to every trial's `hierarch sandbox run` (a controller variant, e.g. "
+                        "controller.tasks.2.weight=1); repeatable")
     args = p.parse_args(argv)
     args.solvers = [s for s in args.solvers.split(",") if s]
     args.directions = [d for d in args.directions.split(",") if d]
@@ -145,7 +153,8 @@ def main(argv=None):
             print("single_push_limits.py: %s" % e, file=sys.stderr)
             return 2
     report = {"scenario": os.path.relpath(args.scenario, ROOT), "range": args.range, "steps": args.steps,
-              "at": args.at, "duration": args.duration, "directions": args.directions, "results": results}
+              "at": args.at, "duration": args.duration, "directions": args.directions, "set": args.set,
+              "results": results}
     with open(os.path.join(args.out, "limits.json"), "w") as f:
         json.dump(report, f, indent=1)
     print(table(results, args.solvers, args.directions, *args.range))

@@ -45,3 +45,16 @@ def test_bad_arguments_are_named(tmp_path):
     done = subprocess.run([sys.executable, str(SCRIPT), "--hierarch", cli(), "--scenario", str(no_pushes)],
                           capture_output=True, text=True)
     assert done.returncode == 2 and "has no 'pushes' block" in done.stderr
+
+
+def test_set_is_passed_to_every_trial(tmp_path):
+    done = limits(tmp_path, "--solvers", "tsid", "--directions", "+y", "--steps", "1", "--jobs", "1",
+                  "--set", "controller.tasks.2.weight=0.5")
+    assert done.returncode == 0, done.stderr
+    report = json.loads((tmp_path / "limits.json").read_text())
+    assert report["set"] == ["controller.tasks.2.weight=0.5"]
+    metrics = json.loads((tmp_path / "tsid" / "+y" / "0" / "metrics.json").read_text())
+    assert metrics["pushes_judged"] == 1 and metrics["pushes_survived"] == 1  # 4.25 N s sideways: tsid's limit is 7.4
+    # The assignments reach the runs: a bad one is the run's own error, named.
+    done = limits(tmp_path / "bad", "--solvers", "tsid", "--directions", "+y", "--steps", "1", "--set", "controller.nokey.x=1")
+    assert done.returncode == 2 and "nokey" in done.stderr
