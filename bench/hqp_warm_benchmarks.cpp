@@ -18,9 +18,14 @@
 // The stack and the states: tests/solvers/saturated_humanoid_stack.hpp (also
 // hqp_warm_levels_test.cpp's). Names: HqpWarm/humanoid32/{free,feet,unbounded}. Run:
 //   taskset -c 1 build/bin/hierarch-bench --benchmark_filter=HqpWarm --benchmark_repetitions=3
+// HIERARCH_HQP_TRACE=FILE writes the cascade's level trace (the solver's `trace:`
+// option, solvers/hqp/level_trace.hpp; it allocates: for a look, not for timing),
+// summarised by sandbox/sweeps/hqp_trace_summary.py FILE --phases 0,1e9 --active.
 #include <benchmark/benchmark.h>
 
 #include <time.h>
+
+#include <cstdlib>
 
 #include "hierarch/model.hpp"
 #include "hierarch/problem/controller.hpp"
@@ -40,7 +45,9 @@ using test::SaturatedCase;
 
 void BM_HqpWarm(benchmark::State& st, SaturatedCase which) {
   const bool feet = which == SaturatedCase::Feet;
-  auto controller = test::saturatedHumanoid(std::string(HIERARCH_MODELS_DIR) + "/humanoid32.urdf", which);
+  const char* trace = std::getenv("HIERARCH_HQP_TRACE");
+  auto controller = test::saturatedHumanoid(std::string(HIERARCH_MODELS_DIR) + "/humanoid32.urdf", which, "",
+                                            trace ? std::string("{trace: ") + trace + "}" : std::string());
   Controller& ctl = *controller;
   const std::vector<RobotState> states = test::neighbouringStates(ctl, 64);
   Data data(ctl.model());

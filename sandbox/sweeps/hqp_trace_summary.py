@@ -12,7 +12,12 @@ Per phase and level: the rank kept, the smallest seen singular value relative
 to the level's largest (min / 10th percentile / median), the steps where it is
 below 1e-4, the steps with singularity-robust damping, the steps where the set
 of active inequality rows changed, and the opposite-bound flips (a row active
-at its upper bound at one step and at its lower bound at the next).
+at its upper bound at one step and at its lower bound at the next). With
+--active, also the number of active inequality rows after the level (min /
+median / max over the phase's steps; docs/performance.md, HqpWarm's trace:
+
+  HIERARCH_HQP_TRACE=/tmp/warm.csv build/bin/hierarch-bench --benchmark_filter=HqpWarm/humanoid32/free/
+  sandbox/sweeps/hqp_trace_summary.py /tmp/warm.csv --phases 0,1e9 --active).
 """
 import argparse
 import collections
@@ -31,10 +36,11 @@ def flips(rows):
     return changes, opposite
 
 
-def summarise_trace(path, bounds, dt):
+def summarise_trace(path, bounds, dt, active=False):
     rows = list(csv.DictReader(open(path)))
-    print("| phase [s] | level | rank (steps) | sigma_min/sigma_max: min / p10 / median | steps < 1e-4 | damped steps | active-set changes | opposite-bound flips |")
-    print("|---|---:|---|---|---:|---:|---:|---:|")
+    extra = " active rows: min / median / max |" if active else ""
+    print("| phase [s] | level | rank (steps) | sigma_min/sigma_max: min / p10 / median | steps < 1e-4 | damped steps | active-set changes | opposite-bound flips |" + extra)
+    print("|---|---:|---|---|---:|---:|---:|---:|" + ("---|" if active else ""))
     for lo, hi in zip(bounds[:-1], bounds[1:]):
         by_level = collections.defaultdict(list)
         for r in rows:
@@ -47,8 +53,10 @@ def summarise_trace(path, bounds, dt):
             ranks = collections.Counter(r["rank"] for r in rs)
             damped = sum(1 for r in rs if float(r["sr_damping"]) > 0)
             changes, opposite = flips(rs)
+            counts = sorted(len(r["active"].split()) for r in rs)
+            cell = f" {counts[0]} / {counts[n // 2]} / {counts[-1]} |" if active else ""
             print(f"| {lo:g}-{hi:g} | {level} | {', '.join(f'{k} ({v})' for k, v in sorted(ranks.items()))} | "
-                  f"{rel[0]:.2e} / {rel[n // 10]:.2e} / {rel[n // 2]:.2e} | {sum(1 for v in rel if v < 1e-4)} | {damped} | {changes} | {opposite} |")
+                  f"{rel[0]:.2e} / {rel[n // 10]:.2e} / {rel[n // 2]:.2e} | {sum(1 for v in rel if v < 1e-4)} | {damped} | {changes} | {opposite} |" + cell)
 
 
 def summarise_jerk(path, bounds):
@@ -72,9 +80,10 @@ def main():
     parser.add_argument("--phases", default="0,12,24,36,48,60", help="phase boundaries in s")
     parser.add_argument("--dt", type=float, default=0.001, help="control period (s): trace step -> time")
     parser.add_argument("--log", help="the run's log.csv: integrated jerk per phase")
+    parser.add_argument("--active", action="store_true", help="also the number of active inequality rows per level")
     args = parser.parse_args()
     bounds = [float(b) for b in args.phases.split(",")]
-    summarise_trace(args.trace, bounds, args.dt)
+    summarise_trace(args.trace, bounds, args.dt, args.active)
     if args.log:
         summarise_jerk(args.log, bounds)
 

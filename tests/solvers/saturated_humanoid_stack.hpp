@@ -20,9 +20,11 @@ namespace hierarch::test {
 
 enum class SaturatedCase { Free, Feet, Unbounded };
 
-/// `urdf`: humanoid32's path; `qp_node`: a `qp:` line ("" for the default backend).
+/// `urdf`: humanoid32's path; `qp_node`: a `qp:` line ("" for the default backend);
+/// `hqp_options`: the solver's `hqp:` block, e.g. "{trace: FILE}" ("" for none).
 inline std::unique_ptr<Controller> saturatedHumanoid(const std::string& urdf, SaturatedCase which,
-                                                     const std::string& qp_node = "") {
+                                                     const std::string& qp_node = "",
+                                                     const std::string& hqp_options = "") {
   std::mt19937 rng(2026);
   auto U = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
   const char* frames[] = {"l_hand", "r_hand", "head", "l_forearm"};
@@ -42,7 +44,8 @@ inline std::unique_ptr<Controller> saturatedHumanoid(const std::string& urdf, Sa
          "  - {name: rf, type: contact, frame: r_sole, contact_type: planar}\n"
          "  - {name: lf_cone, type: friction-cone, contact: lf, mu: 0.5}\n"
          "  - {name: rf_cone, type: friction-cone, contact: rf, mu: 0.5}\n";
-  y << "levels: [[t0], [t1], [t2], [t3], [posture]]\nsolver: {type: hqp}\n" << qp_node;
+  y << "levels: [[t0], [t1], [t2], [t3], [posture]]\nsolver: {type: hqp"
+    << (hqp_options.empty() ? "" : ", hqp: " + hqp_options) << "}\n" << qp_node;
   return Controller::fromConfig(ConfigNode::loadString(y.str(), "hqp_warm.yaml"));
 }
 
