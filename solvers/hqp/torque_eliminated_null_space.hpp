@@ -19,11 +19,6 @@
 // (seen directions, damping, least-norm level) are those of eliminating
 // C directly, to rounding; the work is an LQ of 18 rows over 50 and a few
 // matrix products instead of 50 Householder steps on an 82 x 82 basis.
-// N itself is formed from the LQ's reflections in the compact WY form
-// Q = H_0 ... H_{r-1} = I - V T V^T (LAPACK's larft): N = Q [0; I] = [0; I] -
-// V (T V_low^T), V_low the reflections' last ny - r rows, two small matrix
-// products instead of r rank-one updates of an ny x ny identity (18 of them
-// on a 50 x 50 one for humanoid32 on two feet).
 //
 // Allocation-free after reserve().
 #include <Eigen/Cholesky>
@@ -42,10 +37,6 @@ class TorqueEliminatedNullSpace {
     Cr_ = MatrixX::Zero(rows, ny_);
     dr_ = VectorX::Zero(rows);
     Zy_ = MatrixX::Identity(ny_, ny_);
-    const int reflections = std::max(std::min(rows, ny_), 1);
-    reflectors_.reserve(ny_, reflections);
-    Twy_ = MatrixX::Zero(reflections, reflections);
-    W_ = MatrixX::Zero(reflections, ny_);
     TN_ = MatrixX::Zero(na, ny_);
     G_ = MatrixX::Zero(ny_, ny_);
     yp_ = VectorX::Zero(ny_);
@@ -65,18 +56,17 @@ class TorqueEliminatedNullSpace {
                 VectorX& x) {
     if (!torque_rows_.find(C, d)) return -1;
     const int m = reduceRows(C, d);
+    Zy_.setIdentity();
     yp_.setZero();
     int rank = 0;
     if (m > 0) {
-      rank = factorRowSpace(Cr_.block(0, 0, m, ny_), tol, order_, reflectors_, work_);
+      rank = eliminateRowSpace(Cr_.block(0, 0, m, ny_), Zy_.block(0, 0, ny_, ny_), tol, order_, work_);
       for (int i = 0; i < m; ++i) work_[i] = dr_[order_[i]];
       dr_.head(m) = work_.head(m);
       solveInEliminatedRowSpace(Cr_.block(0, 0, m, rank), dr_.head(m), rank, work_);
-      yp_.head(rank) = dr_.head(rank);
-      rotateCoordinates(reflectors_, yp_);  // y_p = Q [c; 0]
+      if (rank > 0) yp_.noalias() = Zy_.leftCols(rank) * dr_.head(rank);
     }
     const int k = ny_ - rank, nx = ny_ + na_;
-    nullSpaceFromReflectors(rank);
     if (!orthonormalBasis(k, Z)) return -1;
     particularSolution(k, Z, x);
     return nx - k;
@@ -92,30 +82,6 @@ class TorqueEliminatedNullSpace {
       ++m;
     }
     return m;
-  }
-
-  // Zy_.rightCols(ny - r) = N = Q [0; I] = [0; I] - V (T V_low^T), Q = I - V T V^T
-  // the r reflections of the LQ (r = 0: N = I).
-  void nullSpaceFromReflectors(int r) {
-    const int k = ny_ - r;
-    auto N = Zy_.rightCols(k);
-    N.setZero();
-    N.bottomRows(k).setIdentity();
-    if (r == 0) return;
-    const auto V = reflectors_.V.topLeftCorner(ny_, r);
-    auto T = Twy_.topLeftCorner(r, r);
-    T.setZero();
-    for (int i = 0; i < r; ++i) {  // T(0:i, i) = -tau_i T(0:i, 0:i) V(i:, 0:i)^T v_i(i:)
-      const double tau = reflectors_.tau[i];
-      T(i, i) = tau;
-      if (i == 0) continue;
-      auto t = T.col(i).head(i);
-      t.noalias() = -tau * V.block(i, 0, ny_ - i, i).transpose() * V.col(i).tail(ny_ - i);
-      for (int j = 0; j < i; ++j) t[j] = T.row(j).segment(j, i - j).dot(t.tail(i - j));  // t = T(0:i, 0:i) t, in place
-    }
-    auto W = W_.topLeftCorner(r, k);
-    W.noalias() = T * V.bottomRows(k).transpose();  // (T's lower part is zero)
-    N.noalias() -= V * W;
   }
 
   // Z.rightCols(k) = E N L^-T, N = Zy_.rightCols(k). False if the Cholesky
@@ -152,8 +118,7 @@ class TorqueEliminatedNullSpace {
 
   int nv_ = 0, na_ = 0, nw_ = 0, ny_ = 0;
   TorqueDefiningRows torque_rows_;
-  MatrixX Cr_, Zy_, TN_, G_, Twy_, W_;
-  RowSpaceReflectors reflectors_;
+  MatrixX Cr_, Zy_, TN_, G_;
   VectorX dr_, yp_, coords_, work_;
   std::vector<int> order_;
 };
