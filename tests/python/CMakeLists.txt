@@ -25,6 +25,7 @@ if(HIERARCH_BUILD_SANDBOX)
   hierarch_pytest(python_sandbox test_sandbox.py)
   hierarch_pytest(python_k1_example test_k1_example.py)
   hierarch_pytest(python_single_push_limits test_single_push_limits.py)
+  hierarch_pytest(python_push_stance_errors test_push_stance_errors.py)
 endif()
 
 # Allocations of a Python control loop: the counter (tests/support) as a

@@ -101,19 +101,21 @@ TEST(PushScenario, PushesAfterAFallAreReportedDownSinceTheFall) {
   ScenarioOverrides overrides;
   overrides.scenario.push_back(parseOverrideAssignment(
       "scenario.pushes={frame: chest_link, duration: 0.1, judge: {window: 2.0, max_slip: 0.01, fall_height: 0.8}, "
-      "list: [{at: 1, impulse: [25, 0, 0]}, {at: 3, impulse: [0.5, 0, 0]}]}",
+      "list: [{at: 1, impulse: [25, 0, 0]}, {at: 3, impulse: [0.5, 0, 0]}, {at: 5, impulse: [0, 0.5, 0]}]}",
       "test"));
-  const RunResult r = test::runShippedScenario("h5_pushes", 5.0, overrides);
-  EXPECT_EQ(r.metrics.pushes_judged, 2);
+  const RunResult r = test::runShippedScenario("h5_pushes", 7.0, overrides);
+  EXPECT_EQ(r.metrics.pushes_judged, 3);
   EXPECT_EQ(r.metrics.pushes_survived, 0);
   std::vector<std::string> pushes;
   for (const EventRecord& e : r.events)
     if (e.text.rfind("push ", 0) == 0) pushes.push_back(e.text);
-  ASSERT_EQ(pushes.size(), 2u);
+  ASSERT_EQ(pushes.size(), 3u);
   EXPECT_NE(pushes[0].find("not survived: fell"), std::string::npos) << pushes[0];
   EXPECT_NE(pushes[0].find("(slip "), std::string::npos) << pushes[0];
-  EXPECT_NE(pushes[1].find("not survived: down since push 1"), std::string::npos) << pushes[1];
-  EXPECT_EQ(pushes[1].find("slip"), std::string::npos) << pushes[1];
+  for (int k = 1; k < 3; ++k) {  // down for good: every later push, whatever the simulation reads
+    EXPECT_NE(pushes[k].find("not survived: down since push 1"), std::string::npos) << pushes[k];
+    EXPECT_EQ(pushes[k].find("slip"), std::string::npos) << pushes[k];
+  }
 }
 
 // Issue 14's target on H5's controller (h5_controller.yaml: the bent-knee

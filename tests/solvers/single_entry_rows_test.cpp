@@ -38,6 +38,18 @@ MatrixX randomMatrix(int rows, int cols, std::mt19937& rng) {
   return MatrixX::NullaryExpr(rows, cols, [&] { return g(rng); });
 }
 
+// A Z and A x by `rows` (analysed on A; outputs prefilled with 7) and by the plain products.
+struct Products {
+  MatrixX AZ, AZ_ref;
+  VectorX Ax, Ax_ref;
+};
+Products products(SingleEntryRows& rows, const MatrixX& A, const MatrixX& Z, const VectorX& x) {
+  Products p{MatrixX::Constant(A.rows(), Z.cols(), 7.0), A * Z, VectorX::Constant(A.rows(), 7.0), A * x};
+  rows.multiply(A, Z, p.AZ);
+  rows.multiply(A, x, p.Ax);
+  return p;
+}
+
 TEST(SingleEntryRows, ProductsEqualThePlainOnes) {
   std::mt19937 rng(13);
   SingleEntryRows rows;
@@ -50,12 +62,7 @@ TEST(SingleEntryRows, ProductsEqualThePlainOnes) {
       rows.analyse(A);
       EXPECT_EQ(rows.numRows(), m);
       EXPECT_EQ(rows.numDense(), dense);
-      MatrixX AZ = MatrixX::Constant(m, r, 7.0);
-      VectorX Ax = VectorX::Constant(m, 7.0);
-      rows.multiply(A, Z, AZ);
-      rows.multiply(A, x, Ax);
-      const MatrixX AZ_ref = A * Z;
-      const VectorX Ax_ref = A * x;
+      const auto [AZ, AZ_ref, Ax, Ax_ref] = products(rows, A, Z, x);
       EXPECT_LT((AZ - AZ_ref).cwiseAbs().maxCoeff(), 1e-13 * (1.0 + AZ_ref.cwiseAbs().maxCoeff()));
       EXPECT_LT((Ax - Ax_ref).cwiseAbs().maxCoeff(), 1e-13 * (1.0 + Ax_ref.cwiseAbs().maxCoeff()));
       for (int i = 0; i < m; ++i) {
@@ -96,12 +103,7 @@ TEST(SingleEntryRows, ShortRowsAreSumsOfTheirTerms) {
     EXPECT_EQ(rows.numShort(), shorts);
     EXPECT_EQ(rows.numDense(), shorts + longs);
     many += rows.numDense() > 6 && shorts > 0;
-    MatrixX AZ = MatrixX::Constant(m, r, 7.0);
-    VectorX Ax = VectorX::Constant(m, 7.0);
-    rows.multiply(A, Z, AZ);
-    rows.multiply(A, x, Ax);
-    const MatrixX AZ_ref = A * Z;
-    const VectorX Ax_ref = A * x;
+    const auto [AZ, AZ_ref, Ax, Ax_ref] = products(rows, A, Z, x);
     for (int i = 0; i < m; ++i) {
       const double scale = A.row(i).cwiseAbs().sum() * Z.cwiseAbs().maxCoeff();
       EXPECT_LE((AZ.row(i) - AZ_ref.row(i)).cwiseAbs().maxCoeff(), 4e-16 * scale) << "row " << i;

@@ -74,8 +74,12 @@ void PushProbe::openWindow(int push, const RobotState& state) {
 void PushProbe::closeWindow() {
   if (window_.push < 0) return;
   const Push& p = pushes_.pushes[static_cast<std::size_t>(window_.push)];
-  const bool fell = floating_ && window_.min_base_height < pushes_.fall_height * base_height0_;
-  const bool slipped = window_.slip > pushes_.max_slip;
+  // Once down, down for good: a fallen robot does not stand up again here, and
+  // the simulation of one on the ground may diverge (its base then read
+  // anywhere, even above the fall height, its soles 1e28 m away).
+  const bool down = down_since_ >= 0;
+  const bool fell = down || (floating_ && !(window_.min_base_height >= pushes_.fall_height * base_height0_));
+  const bool slipped = !down && window_.slip > pushes_.max_slip;
   const bool ok = !fell && !slipped && !window_.failed_step;
   const double size = p.impulse.norm();
   ++judged_;
@@ -91,7 +95,7 @@ void PushProbe::closeWindow() {
                               size, p.impulse.x() / std::max(size, 1e-12), p.impulse.y() / std::max(size, 1e-12),
                               p.impulse.z() / std::max(size, 1e-12));
   const std::size_t at = static_cast<std::size_t>(std::max(n, 0));
-  if (fell && down_since_ >= 0) {
+  if (down) {
     // Down since an earlier push: the simulation of a robot on the ground (its
     // joints whipped at the torque limits) says nothing, and may diverge: no slip.
     std::snprintf(text + at, sizeof text - at, "not survived: down since push %d", down_since_ + 1);
