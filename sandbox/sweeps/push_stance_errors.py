@@ -63,6 +63,9 @@ def main(argv=None):
     p.add_argument("--pushes", type=int, default=30, help="the mean is over the first N pushes")
     p.add_argument("--every", type=int, default=0, help="also list every N-th push (0: no list)")
     args = p.parse_args(argv)
+    for name in ("events.csv", "log.csv"):
+        if not os.path.exists(os.path.join(args.run, name)):
+            p.error("%s has no %s (a run's output directory: `hierarch sandbox run ... --out DIR`)" % (args.run, name))
     columns = [c for c in args.columns.split(",") if c]
     delays = [float(d) for d in args.delays.split(",") if d]
     pushes = push_times(args.run)

@@ -57,3 +57,8 @@ def test_means_and_lists_are_the_logs_values_at_the_delays(run):
 def test_an_unknown_column_is_named(run):
     done = script(run, "--columns", "err_nothing")
     assert done.returncode != 0 and "no column err_nothing" in done.stderr and "err_posture" in done.stderr
+
+
+def test_a_directory_without_a_run_is_named(tmp_path):
+    done = script(tmp_path)
+    assert done.returncode == 2 and "has no events.csv" in done.stderr
