@@ -13,6 +13,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <unistd.h>
+
 #include "hierarch/model.hpp"
 #include "hierarch/sandbox/simulation_world.hpp"
 
@@ -25,8 +27,13 @@ using sandbox::SimulationOptions;
 using sandbox::SimulationWorld;
 
 // `extra` goes into the block's own link (URDF collision geometry).
+// A file of this test's own: ctest runs the tests of this binary as parallel
+// processes, and one shared name let a test read another's block (seen: the
+// sphere missing, the block fallen over).
 std::string blockUrdf(const std::string& extra) {
-  const std::filesystem::path path = std::filesystem::temp_directory_path() / "hierarch_collider_block.urdf";
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("hierarch_collider_block_" + test + "_" + std::to_string(getpid()) + ".urdf");
   std::ofstream(path) << R"(<robot name="block">
   <link name="block">
     <inertial><mass value="2"/><inertia ixx="0.02" iyy="0.02" izz="0.02" ixy="0" ixz="0" iyz="0"/></inertial>
