@@ -29,8 +29,6 @@ class SingleEntryRows {
   /// Blocks of up to max_rows rows over up to max_cols variables, products
   /// with up to max_directions columns.
   void reserve(int max_rows, int max_cols, int max_directions) {
-    column_.assign(std::max(max_rows, 1), 0);
-    value_ = VectorX::Zero(std::max(max_rows, 1));
     count_.assign(std::max(max_rows, 1), 0);
     entry_column_.assign(static_cast<std::size_t>(std::max(max_rows, 1)) * kShortEntries, 0);
     entry_value_ = VectorX::Zero(std::max(max_rows, 1) * kShortEntries);
@@ -51,7 +49,7 @@ class SingleEntryRows {
       for (int i = 0; i < rows_; ++i) {
         if (A(i, j) == 0.0 || count_[i] > kShortEntries) continue;
         if (count_[i] < kShortEntries) {
-          const int e = i * kShortEntries + count_[i];
+          const int e = first(i) + count_[i];
           entry_column_[e] = j;
           entry_value_[e] = A(i, j);
         }
@@ -60,8 +58,6 @@ class SingleEntryRows {
     single_.clear(), zero_.clear(), short_.clear(), dense_.clear(), long_.clear();  // within the reserved capacity
     for (int i = 0; i < rows_; ++i) {
       const int c = count_[i];
-      column_[i] = c == 0 ? kZeroRow : c == 1 ? entry_column_[i * kShortEntries] : kDense;
-      if (c == 1) value_[i] = entry_value_[i * kShortEntries];
       if (c == 0) zero_.push_back(i);
       else if (c == 1) single_.push_back(i);
       else dense_.push_back(i);
@@ -77,8 +73,8 @@ class SingleEntryRows {
   int numShort() const { return static_cast<int>(short_.size()); }
   /// Row i's single nonzero: its column (negative when row i has none or
   /// several) and its value (meaningful for a column >= 0 only).
-  int column(int i) const { return column_[i]; }
-  double value(int i) const { return value_[i]; }
+  int column(int i) const { return count_[i] == 1 ? entry_column_[first(i)] : count_[i] == 0 ? kZeroRow : kDense; }
+  double value(int i) const { return entry_value_[first(i)]; }
 
   /// out = A Z (A: the analysed rows, m x n; Z: n x r; out: m x r).
   void multiply(const Eigen::Ref<const MatrixX>& A, const Eigen::Ref<const MatrixX>& Z, Eigen::Ref<MatrixX> out) {
@@ -90,7 +86,7 @@ class SingleEntryRows {
     for (int k = 0; k < r; ++k) {  // column by column: Z and out are column-major
       const double* z = Z.col(k).data();
       double* o = out.col(k).data();
-      for (const int i : single_) o[i] = value_[i] * z[column_[i]];
+      for (const int i : single_) o[i] = entry_value_[first(i)] * z[entry_column_[first(i)]];
       for (const int i : zero_) o[i] = 0.0;
     }
     if (d == 0) return;
@@ -103,9 +99,8 @@ class SingleEntryRows {
       const double* z = Z.col(k).data();
       double* o = out.col(k).data();
       for (const int i : short_) {
-        const int first = i * kShortEntries, last = first + count_[i];
         double sum = 0.0;
-        for (int e = first; e < last; ++e) sum += entry_value_[e] * z[entry_column_[e]];
+        for (int e = first(i); e < first(i) + count_[i]; ++e) sum += entry_value_[e] * z[entry_column_[e]];
         o[i] = sum;
       }
     }
@@ -120,26 +115,25 @@ class SingleEntryRows {
 
   /// out = A x (A: the analysed rows; x: n entries; out: m entries).
   void multiply(const Eigen::Ref<const MatrixX>& A, const Eigen::Ref<const VectorX>& x, Eigen::Ref<VectorX> out) const {
-    for (const int i : single_) out[i] = value_[i] * x[column_[i]];
+    for (const int i : single_) out[i] = entry_value_[first(i)] * x[entry_column_[first(i)]];
     for (const int i : zero_) out[i] = 0.0;
     for (const int i : dense_) out[i] = A.row(i).dot(x);
   }
 
   /// The Euclidean norm of row i of the analysed A (|a_j| for a single-entry row).
   double rowNorm(const Eigen::Ref<const MatrixX>& A, int i) const {
-    if (column_[i] == kZeroRow) return 0.0;
-    return column_[i] == kDense ? A.row(i).norm() : std::abs(value_[i]);
+    if (count_[i] == 0) return 0.0;
+    return count_[i] > 1 ? A.row(i).norm() : std::abs(entry_value_[first(i)]);
   }
 
  private:
   static constexpr int kDense = -1, kZeroRow = -2;
+  static int first(int i) { return i * kShortEntries; }  // row i's first entry in entry_column_, entry_value_
   // Rows up to this many are multiplied one by one (measured on tsid's 3-row Cartesian stages).
   static constexpr int kFewRows = 6;
   // A row with at most this many nonzeros is short (a 3-D force's friction facet, a CoP bound).
   static constexpr int kShortEntries = 4;
   int rows_ = 0;
-  std::vector<int> column_;  // the single nonzero's column, kDense or kZeroRow
-  VectorX value_;            // the single nonzero (stale for the other rows)
   std::vector<int> count_;   // nonzeros per row, counted up to kShortEntries + 1
   std::vector<int> entry_column_;  // row i's first kShortEntries nonzeros: at i * kShortEntries, in column order
   VectorX entry_value_;
