@@ -11,6 +11,7 @@
 
 #include "hierarch/model.hpp"
 #include "hierarch/problem/controller.hpp"
+#include "support/command_solution.hpp"
 #include "support/test_models.hpp"
 
 namespace hierarch {
@@ -54,12 +55,6 @@ std::string randomStack(bool humanoid, const std::string& hqp_options, std::mt19
   return y.str();
 }
 
-VectorX solution(const Command& c) {
-  VectorX x(c.qdd.size() + c.tau.size() + c.wrenches.size());
-  x << c.qdd, c.tau, c.wrenches;
-  return x;
-}
-
 // `tolerance` relative to max(1, |x|): 1e-8 with exact levels. With the
 // singularity-robust damping on, one KUKA problem of 50 (seed 31, trial 3)
 // differs by 1.3e-6 (not investigated further; a likely cause: the damping's
@@ -86,7 +81,7 @@ void compareOnRandomProblems(bool humanoid, const std::string& options, unsigned
     const Command& cb = full->update(s, 0.0);
     ASSERT_EQ(ca.status, cb.status) << trial << ": " << ca.message << " / " << cb.message;
     if (cb.status != SolveStatus::Optimal) continue;
-    const VectorX xa = solution(ca), xb = solution(cb);
+    const VectorX xa = test::stackedSolution(ca), xb = test::stackedSolution(cb);
     const double gap = (xa - xb).cwiseAbs().maxCoeff() / std::max(1.0, xb.cwiseAbs().maxCoeff());
     worst = std::max(worst, gap);
     if (gap >= 1e-8) ++above;

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "solvers/saturated_humanoid_stack.hpp"
+#include "support/command_solution.hpp"
 #include "support/test_models.hpp"
 
 namespace hierarch {
@@ -16,12 +17,6 @@ namespace {
 std::unique_ptr<Controller> saturatedHumanoid(const std::string& qp_options) {
   return test::saturatedHumanoid(test::projectModel("humanoid32"), test::SaturatedCase::Free,
                                  "qp: {type: active-set" + qp_options + "}\n");
-}
-
-VectorX solution(const Command& c) {
-  VectorX x(c.qdd.size() + c.tau.size());
-  x << c.qdd, c.tau;
-  return x;
 }
 
 TEST(HqpWarmLevels, NullSpaceCheckGivesTheRangeSpaceHotstartsAndTheColdResults) {
@@ -40,7 +35,7 @@ TEST(HqpWarmLevels, NullSpaceCheckGivesTheRangeSpaceHotstartsAndTheColdResults) 
     ASSERT_EQ(a.status, SolveStatus::Optimal) << step << ": " << a.message;
     ASSERT_EQ(b.status, SolveStatus::Optimal) << step << ": " << b.message;
     ASSERT_EQ(c.status, SolveStatus::Optimal) << step << ": " << c.message;
-    const VectorX xa = solution(a), xb = solution(b), xc = solution(c);
+    const VectorX xa = test::stackedSolution(a), xb = test::stackedSolution(b), xc = test::stackedSolution(c);
     const double scale = std::max(1.0, xc.cwiseAbs().maxCoeff());
     worst_range = std::max(worst_range, (xa - xb).cwiseAbs().maxCoeff() / scale);
     worst_cold = std::max(worst_cold, (xa - xc).cwiseAbs().maxCoeff() / scale);
